@@ -1,0 +1,98 @@
+# Tests of BCC_mesh_3 (Google Test).
+# Configures alone (`cmake -S test/BCC_mesh_3 -B build-tests`) or from the top-level CMakeLists.txt.
+#
+# Every CGAL translation unit here costs ~22 s and ~2.5 GB to compile (~66 s, 3.8 GB with make_mesh_3), so the
+# tests are grouped into few executables instead of one per file:
+#   test_bcc_mesh_3             all test_*.cpp of this folder except test_mesh_3_*.cpp
+#   test_bcc_mesh_3_comparison  test_mesh_3_*.cpp (comparisons with CGAL Mesh_3), only if such files exist
+# Adding a test file needs no edit here: the glob is re-checked at every build (CONFIGURE_DEPENDS).
+#
+# What a test sees:
+#   environment BCC_DATA_DIR        folder with meshes/*.off (bunny00, armadillo, ...), set on every test
+#   macro BCC_DEFAULT_DATA_DIR      the same folder, as a fallback when the variable is not set
+#   macro BCC_TEST_DATA_DIR         this folder's data/ (small adversarial inputs)
+#   macro BCC_DEFAULT_SURFACE       examples/BCC_mesh_3/data/bcc_default_surface.off
+#   macro CGAL_DATA_DIR             (through CGAL::Data) = BCC_DATA_DIR, for CGAL::data_file_path("meshes/...")
+
+cmake_minimum_required(VERSION 3.16)
+project(BCC_mesh_3_Tests CXX)
+
+if(NOT TARGET BCC_mesh_3) # standalone: do what the top-level CMakeLists.txt would have done
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type: Release, Debug, RelWithDebInfo or MinSizeRel" FORCE)
+  endif()
+  set(CMAKE_CXX_STANDARD 17)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  set(CMAKE_CXX_EXTENSIONS OFF)
+  get_filename_component(BCC_MESH_3_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
+  if(DEFINED ENV{BCC_DATA_DIR} AND NOT "$ENV{BCC_DATA_DIR}" STREQUAL "")
+    set(_bcc_data_dir_default "$ENV{BCC_DATA_DIR}")
+  else()
+    set(_bcc_data_dir_default "${BCC_MESH_3_SOURCE_DIR}/build/data")
+  endif()
+  set(BCC_DATA_DIR "${_bcc_data_dir_default}" CACHE PATH "Folder holding meshes/*.off (see scripts/setup.sh)")
+  if(NOT CGAL_DATA_DIR)
+    set(CGAL_DATA_DIR "${BCC_DATA_DIR}")
+  endif()
+  find_package(CGAL REQUIRED)
+  add_library(BCC_mesh_3 INTERFACE)
+  add_library(CGAL::BCC_mesh_3 ALIAS BCC_mesh_3)
+  target_include_directories(BCC_mesh_3 BEFORE INTERFACE "${BCC_MESH_3_SOURCE_DIR}/include")
+  target_compile_features(BCC_mesh_3 INTERFACE cxx_std_17)
+  target_link_libraries(BCC_mesh_3 INTERFACE CGAL::CGAL)
+  enable_testing()
+endif()
+
+include_directories(BEFORE ../../include)
+
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB _bcc_test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
+list(SORT _bcc_test_sources)
+set(_bcc_main_sources)
+set(_bcc_comparison_sources)
+foreach(_src IN LISTS _bcc_test_sources)
+  get_filename_component(_name "${_src}" NAME)
+  if(_name MATCHES "^test_mesh_3_")
+    list(APPEND _bcc_comparison_sources "${_src}")
+  else()
+    list(APPEND _bcc_main_sources "${_src}")
+  endif()
+endforeach()
+
+# bcc_mesh_3_add_gtest(<target> <label> <sources>...)
+#   One Google Test executable; each TEST() becomes a ctest test carrying <label> (`ctest -L <label>`).
+function(bcc_mesh_3_add_gtest target label)
+  add_executable(${target} ${ARGN})
+  target_link_libraries(${target} PRIVATE CGAL::BCC_mesh_3 CGAL::CGAL CGAL::Data GTest::gtest_main)
+  target_include_directories(${target} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_compile_definitions(${target} PRIVATE
+    "BCC_TEST_DATA_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/data\""
+    "BCC_DEFAULT_SURFACE=\"${BCC_MESH_3_SOURCE_DIR}/examples/BCC_mesh_3/data/bcc_default_surface.off\""
+    "BCC_DEFAULT_DATA_DIR=\"${BCC_DATA_DIR}\"")
+  gtest_discover_tests(${target}
+    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
+    DISCOVERY_TIMEOUT 120
+    PROPERTIES ENVIRONMENT "BCC_DATA_DIR=${BCC_DATA_DIR}" LABELS "${label}")
+  set_property(GLOBAL APPEND PROPERTY BCC_MESH_3_TEST_EXECUTABLES "${target} ${label}")
+endfunction()
+
+if(_bcc_main_sources)
+  bcc_mesh_3_add_gtest(test_bcc_mesh_3 bcc_mesh_3 ${_bcc_main_sources})
+endif()
+if(_bcc_comparison_sources)
+  bcc_mesh_3_add_gtest(test_bcc_mesh_3_comparison comparison ${_bcc_comparison_sources})
+endif()
+
+# scripts/test.sh reads this list ("<target> <label>" per line): no test executable configured is fine, an
+# executable whose label matches no test is not.
+get_property(_bcc_test_executables GLOBAL PROPERTY BCC_MESH_3_TEST_EXECUTABLES)
+string(REPLACE ";" "\n" _bcc_test_executables_lines "${_bcc_test_executables}")
+if(_bcc_test_executables_lines)
+  string(APPEND _bcc_test_executables_lines "\n")
+endif()
+file(WRITE "${CMAKE_BINARY_DIR}/bcc_mesh_3_test_executables.txt" "${_bcc_test_executables_lines}")
+if(NOT _bcc_test_executables)
+  message(STATUS "NOTICE: no test_*.cpp in ${CMAKE_CURRENT_SOURCE_DIR} yet; no test executable configured.")
+endif()
