@@ -1,0 +1,60 @@
+// Copyright (c) 2026 BCC_mesh_3 developers.
+// This file is part of BCC_mesh_3, a CGAL-style package.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Author(s)     : BCC_mesh_3 developers
+
+#ifndef CGAL_BCC_MESH_3_TETRAHEDRON_SOUP_H
+#define CGAL_BCC_MESH_3_TETRAHEDRON_SOUP_H
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace BCC_mesh_3 {
+
+/// \ingroup PkgBCCMesh3Ref
+/// Which side of the input surface is meshed (the paper's interior mesh, its Fig. 30 exterior mesh, or both).
+enum class Domain { INSIDE, OUTSIDE, BOTH };
+
+/// \ingroup PkgBCCMesh3Ref
+/// Subdomain index of the tetrahedra enclosed by the input surface.
+constexpr int inside_subdomain_index = 1;
+/// \ingroup PkgBCCMesh3Ref
+/// Subdomain index of the tetrahedra between the input surface and the lattice box.
+constexpr int outside_subdomain_index = 2;
+
+/// \ingroup PkgBCCMesh3Ref
+/// The mesher's output as plain arrays, in \cgal's soup style. The tetrahedra fill the lattice box;
+/// those outside the requested `Domain` carry subdomain index 0.
+template <class Point_3>
+struct Tetrahedron_soup
+{
+  /// vertex coordinates
+  std::vector<Point_3> points;
+  /// four indices into `points` per tetrahedron, positively oriented
+  std::vector<std::array<std::size_t, 4> > tetrahedra;
+  /// one per tetrahedron: 0 (not in the domain), `inside_subdomain_index` or `outside_subdomain_index`
+  std::vector<int> subdomain_indices;
+};
+
+/// \ingroup PkgBCCMesh3Ref
+/// What the mesher did: sizes, per-stage wall times and the certified angle bound for its settings.
+struct Statistics
+{
+  std::size_t input_faces = 0;        ///< faces (triangles) of the input surface
+  std::size_t lattice_nodes = 0;      ///< BCC lattice nodes
+  std::size_t lattice_tetrahedra = 0; ///< BCC lattice tetrahedra
+  std::size_t cut_edges = 0;          ///< lattice edges crossed by the surface, before snapping
+  std::size_t snapped_nodes = 0;      ///< nodes whose sign snapping set to zero
+  std::size_t steiner_points = 0;     ///< vertices added inside cut lattice tetrahedra
+  double certified_min_dihedral_deg = 0; ///< angle bound proved by `bcc_angle_bound` for these settings
+  std::vector<std::pair<std::string, double> > timings_s; ///< (stage, wall seconds) in pipeline order
+};
+
+} // namespace BCC_mesh_3
+} // namespace CGAL
+
+#endif // CGAL_BCC_MESH_3_TETRAHEDRON_SOUP_H

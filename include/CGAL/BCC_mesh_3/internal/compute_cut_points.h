@@ -1,0 +1,80 @@
+// Copyright (c) 2026 BCC_mesh_3 developers.
+// This file is part of BCC_mesh_3, a CGAL-style package.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Author(s)     : BCC_mesh_3 developers
+
+#ifndef CGAL_BCC_MESH_3_INTERNAL_COMPUTE_CUT_POINTS_H
+#define CGAL_BCC_MESH_3_INTERNAL_COMPUTE_CUT_POINTS_H
+
+// Stage 4: a cut point on every lattice edge whose ends have signs + and -. An edge the surface
+// crosses several times keeps the crossing nearest to its inside end (see doc/BCC_mesh_3/decisions.md).
+
+#include <CGAL/BCC_mesh_3/internal/build_bcc_lattice.h>
+#include <CGAL/BCC_mesh_3/internal/predicates.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace BCC_mesh_3 {
+namespace internal {
+
+struct Cut_edge
+{
+  Node_id inside, outside;
+  Crossing_parameter crossing;
+};
+
+// Cut edges sorted by their (smaller id, larger id) key, so lookups are deterministic binary searches.
+struct Cut_points
+{
+  std::vector<std::uint64_t> keys;
+  std::vector<Cut_edge> edges;
+
+  static std::uint64_t key(Node_id u, Node_id v)
+  {
+    if(u > v)
+      std::swap(u, v);
+    return (std::uint64_t(u) << 32) | v;
+  }
+
+  std::size_t find(Node_id u, Node_id v) const
+  {
+    const auto it = std::lower_bound(keys.begin(), keys.end(), key(u, v));
+    CGAL_assertion(it != keys.end() && *it == key(u, v));
+    return std::size_t(it - keys.begin());
+  }
+};
+
+template <class Oracle>
+void compute_cut_points(const Bcc_lattice& lattice, const std::vector<std::int8_t>& signs,
+                        const Oracle& oracle, Cut_points& cuts)
+{
+  static const int edge_ends[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  cuts.keys.clear();
+  for(const std::array<Node_id, 4>& t : lattice.tets)
+    for(const auto& e : edge_ends)
+      if(signs[t[e[0]]] * signs[t[e[1]]] < 0)
+        cuts.keys.push_back(Cut_points::key(t[e[0]], t[e[1]]));
+  std::sort(cuts.keys.begin(), cuts.keys.end());
+  cuts.keys.erase(std::unique(cuts.keys.begin(), cuts.keys.end()), cuts.keys.end());
+
+  cuts.edges.resize(cuts.keys.size());
+  for(std::size_t i = 0; i < cuts.keys.size(); ++i)
+  {
+    Node_id u = Node_id(cuts.keys[i] >> 32), v = Node_id(cuts.keys[i] & 0xFFFFFFFFu);
+    if(signs[u] < 0)
+      std::swap(u, v);
+    cuts.edges[i].inside = u;
+    cuts.edges[i].outside = v;
+    cuts.edges[i].crossing = oracle.crossing(lattice.nodes[u], lattice.nodes[v]);
+  }
+}
+
+} // namespace internal
+} // namespace BCC_mesh_3
+} // namespace CGAL
+
+#endif // CGAL_BCC_MESH_3_INTERNAL_COMPUTE_CUT_POINTS_H

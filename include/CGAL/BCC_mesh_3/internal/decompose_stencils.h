@@ -1,0 +1,241 @@
+// Copyright (c) 2026 BCC_mesh_3 developers.
+// This file is part of BCC_mesh_3, a CGAL-style package.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Author(s)     : BCC_mesh_3 developers
+
+#ifndef CGAL_BCC_MESH_3_INTERNAL_DECOMPOSE_STENCILS_H
+#define CGAL_BCC_MESH_3_INTERNAL_DECOMPOSE_STENCILS_H
+
+// Stage 6b: every lattice tetrahedron becomes output tetrahedra. Uncut ones are kept whole; cut ones
+// are replaced by the stencil for their sign pattern, the quad diagonal of each lattice face being
+// decided by that face alone (so both tetrahedra sharing it agree), and the cones and the cut-quad
+// triangulation inside the tetrahedron chosen for the largest minimum dihedral angle.
+
+#include <CGAL/BCC_mesh_3/Tetrahedron_soup.h>
+#include <CGAL/BCC_mesh_3/internal/build_bcc_lattice.h>
+#include <CGAL/BCC_mesh_3/internal/compute_cut_points.h>
+#include <CGAL/BCC_mesh_3/internal/dihedral_angles.h>
+#include <CGAL/BCC_mesh_3/internal/stencil_table.h>
+
+#include <CGAL/enum.h>
+
+#include <array>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace BCC_mesh_3 {
+namespace internal {
+
+// A cut quad gets its Steiner point only when no diagonal keeps every piece of the tetrahedron at
+// or above this minimum dihedral angle and the Steiner fan does better.
+constexpr double steiner_threshold_deg = 10.;
+
+// The quad of a lattice face joins the base corner whose cut point lies nearer to the lone corner
+// with the other cut point (paper Fig. 7). `first_vs_second` compares the positions of the cut points
+// on edges (lone, base[0]) and (lone, base[1]), measured from the lone corner; a tie goes to the base
+// corner with the smaller global id. Returns true when the diagonal is at base[1].
+inline bool diagonal_at_second_base(Comparison_result first_vs_second, bool first_has_smaller_id)
+{
+  if(first_vs_second == EQUAL)
+    return !first_has_smaller_id;
+  return first_vs_second == LARGER;
+}
+
+struct Chosen_decomposition
+{
+  const stencil::Cone* inside = nullptr;
+  const stencil::Cone* outside = nullptr;
+  bool uses_steiner = false;
+  double min_angle_inside = 0;  // degrees; 0 when some piece is flat or inverted
+  double min_angle_outside = 0;
+};
+
+inline double cone_min_angle(const stencil::Cone& cone, const std::array<Coord3, 11>& pos)
+{
+  double m = 180;
+  for(const stencil::Local_tet& t : cone)
+    m = (std::min)(m, min_dihedral_angle_deg(pos[t[0]], pos[t[1]], pos[t[2]], pos[t[3]]));
+  return m;
+}
+
+inline const stencil::Cone* best_cone(const std::vector<stencil::Cone>& cones,
+                                      const std::array<Coord3, 11>& pos, double& angle)
+{
+  const stencil::Cone* best = nullptr;
+  angle = -1;
+  for(const stencil::Cone& c : cones)
+  {
+    const double a = cone_min_angle(c, pos);
+    if(a > angle)
+    {
+      angle = a;
+      best = &c;
+    }
+  }
+  return best;
+}
+
+// Picks the cut-quad triangulation and the cones of both sides. `pos` holds the corners and cut
+// points; its Steiner slot is set here (centre of the cut quad) when a Steiner option exists.
+inline Chosen_decomposition choose_decomposition(const stencil::Stencil& st, std::array<Coord3, 11>& pos)
+{
+  if(st.cut_polygon_size == 4)
+  {
+    Coord3 c{0, 0, 0};
+    for(int i = 0; i < 4; ++i)
+      for(int k = 0; k < 3; ++k)
+        c[k] += pos[st.cut_polygon[i]][k] / 4;
+    pos[stencil::steiner_vertex] = c;
+  }
+  Chosen_decomposition best_free, steiner;
+  double best_free_score = -1, steiner_score = -1;
+  for(const stencil::Cut_option& option : st.options)
+  {
+    Chosen_decomposition d;
+    d.uses_steiner = option.uses_steiner;
+    d.inside = best_cone(option.inside_cones, pos, d.min_angle_inside);
+    d.outside = best_cone(option.outside_cones, pos, d.min_angle_outside);
+    const double score = (d.inside && d.outside) ? (std::min)(d.min_angle_inside, d.min_angle_outside) : -1;
+    if(option.uses_steiner)
+    {
+      steiner = d;
+      steiner_score = score;
+    }
+    else if(score > best_free_score)
+    {
+      best_free = d;
+      best_free_score = score;
+    }
+  }
+  if(best_free_score < steiner_threshold_deg && steiner_score > best_free_score)
+    return steiner;
+  return best_free;
+}
+
+// Face diagonal bits of a cut lattice tetrahedron. `compare(lone, b0, b1)` compares the positions,
+// measured from corner `lone`, of the cut points on edges (lone, b0) and (lone, b1); `global_id(i)`
+// orders the corners for ties. The mesher passes exact predicates, the certificate its samples.
+template <class ComparePositions, class GlobalId>
+unsigned face_diagonal_bits(const std::array<int, 4>& s, const ComparePositions& compare, const GlobalId& global_id)
+{
+  unsigned bits = 0;
+  for(int face = 0; face < 4; ++face)
+  {
+    const stencil::Face_quad q = stencil::face_quad(s, face);
+    if(q.exists && diagonal_at_second_base(compare(q.lone, q.base[0], q.base[1]),
+                                           global_id(q.base[0]) < global_id(q.base[1])))
+      bits |= 1u << face;
+  }
+  return bits;
+}
+
+inline int subdomain_of_side(bool inside, Domain domain)
+{
+  if(inside)
+    return domain == Domain::OUTSIDE ? 0 : inside_subdomain_index;
+  return domain == Domain::INSIDE ? 0 : outside_subdomain_index;
+}
+
+// Writes the output soup: lattice nodes, then the surviving cut points, then Steiner points.
+template <class Oracle, class Point_3>
+void decompose_stencils(const Bcc_lattice& lattice, const std::vector<std::int8_t>& signs,
+                        const Cut_points& cuts, const Oracle& oracle, Domain domain,
+                        Tetrahedron_soup<Point_3>& soup, std::size_t& steiner_points)
+{
+  constexpr std::size_t none = (std::numeric_limits<std::size_t>::max)();
+  soup.points.clear();
+  soup.points.reserve(lattice.nodes.size() + cuts.edges.size());
+  for(const Coord3& p : lattice.nodes)
+    soup.points.emplace_back(p[0], p[1], p[2]);
+  std::vector<std::size_t> cut_vertex(cuts.edges.size(), none);
+  for(std::size_t e = 0; e < cuts.edges.size(); ++e)
+  {
+    const Cut_edge& c = cuts.edges[e];
+    if(signs[c.inside] > 0 && signs[c.outside] < 0)
+    {
+      const double t = c.crossing.t();
+      const Coord3& p = lattice.nodes[c.inside];
+      const Coord3& q = lattice.nodes[c.outside];
+      cut_vertex[e] = soup.points.size();
+      soup.points.emplace_back(p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]), p[2] + t * (q[2] - p[2]));
+    }
+  }
+
+  soup.tetrahedra.clear();
+  soup.subdomain_indices.clear();
+  soup.tetrahedra.reserve(lattice.tets.size() + lattice.tets.size() / 8);
+  soup.subdomain_indices.reserve(soup.tetrahedra.capacity());
+  steiner_points = 0;
+
+  for(const std::array<Node_id, 4>& tet : lattice.tets)
+  {
+    std::array<int, 4> s;
+    for(int i = 0; i < 4; ++i)
+      s[i] = signs[tet[i]];
+    if(!stencil::is_cut_pattern(s))
+    {
+      bool inside = std::find(s.begin(), s.end(), 1) != s.end();
+      if(!inside && std::find(s.begin(), s.end(), -1) == s.end())
+      {
+        // Every corner is on the surface: the centroid tells which side the tetrahedron is on.
+        Coord3 c{0, 0, 0};
+        for(int i = 0; i < 4; ++i)
+          for(int k = 0; k < 3; ++k)
+            c[k] += lattice.nodes[tet[i]][k] / 4;
+        inside = oracle.sign(c) == POSITIVE;
+      }
+      soup.tetrahedra.push_back({tet[0], tet[1], tet[2], tet[3]});
+      soup.subdomain_indices.push_back(subdomain_of_side(inside, domain));
+      continue;
+    }
+
+    std::array<Coord3, 11> pos;
+    std::array<std::size_t, 11> global;
+    for(int i = 0; i < 4; ++i)
+    {
+      pos[i] = lattice.nodes[tet[i]];
+      global[i] = tet[i];
+    }
+    std::array<std::size_t, 6> edge_cut;
+    for(int e = 0; e < 6; ++e)
+    {
+      const int i = stencil::edge_ends[e][0], j = stencil::edge_ends[e][1];
+      edge_cut[e] = none;
+      if(s[i] * s[j] < 0)
+      {
+        edge_cut[e] = cuts.find(tet[i], tet[j]);
+        global[4 + e] = cut_vertex[edge_cut[e]];
+        const Point_3& p = soup.points[global[4 + e]];
+        pos[4 + e] = {p.x(), p.y(), p.z()};
+      }
+    }
+    const auto compare = [&](int lone, int b0, int b1) {
+      const bool from_inside = s[lone] > 0;
+      return compare_positions(cuts.edges[edge_cut[stencil::cut_vertex(lone, b0) - 4]].crossing, from_inside,
+                               cuts.edges[edge_cut[stencil::cut_vertex(lone, b1) - 4]].crossing, from_inside);
+    };
+    const auto global_id = [&](int i) { return tet[i]; };
+    const stencil::Stencil& st = stencil::find_stencil(s, face_diagonal_bits(s, compare, global_id));
+    const Chosen_decomposition d = choose_decomposition(st, pos);
+    if(d.uses_steiner)
+    {
+      global[stencil::steiner_vertex] = soup.points.size();
+      const Coord3& c = pos[stencil::steiner_vertex];
+      soup.points.emplace_back(c[0], c[1], c[2]);
+      ++steiner_points;
+    }
+    for(int side = 0; side < 2; ++side)
+      for(const stencil::Local_tet& t : side == 0 ? *d.inside : *d.outside)
+      {
+        soup.tetrahedra.push_back({global[t[0]], global[t[1]], global[t[2]], global[t[3]]});
+        soup.subdomain_indices.push_back(subdomain_of_side(side == 0, domain));
+      }
+  }
+}
+
+} // namespace internal
+} // namespace BCC_mesh_3
+} // namespace CGAL
+
+#endif // CGAL_BCC_MESH_3_INTERNAL_DECOMPOSE_STENCILS_H

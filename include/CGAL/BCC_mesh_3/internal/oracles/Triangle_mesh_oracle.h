@@ -1,0 +1,106 @@
+// Copyright (c) 2026 BCC_mesh_3 developers.
+// This file is part of BCC_mesh_3, a CGAL-style package.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Author(s)     : BCC_mesh_3 developers
+
+#ifndef CGAL_BCC_MESH_3_INTERNAL_ORACLES_TRIANGLE_MESH_ORACLE_H
+#define CGAL_BCC_MESH_3_INTERNAL_ORACLES_TRIANGLE_MESH_ORACLE_H
+
+#include <CGAL/BCC_mesh_3/internal/predicates.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <array>
+#include <memory>
+#include <vector>
+
+namespace CGAL {
+namespace BCC_mesh_3 {
+namespace internal {
+
+// Domain oracle (model of BCCDomainOracle_3) for a closed, consistently oriented triangle mesh free
+// of self-intersections: signs from CGAL::Side_of_triangle_mesh, exact for Epick; crossings from
+// the AABB tree's segment queries with exact orientation predicates.
+template <class TriangleMesh, class GeomTraits, class VertexPointMap>
+class Triangle_mesh_oracle
+{
+public:
+  using Point_3 = typename GeomTraits::Point_3;
+
+private:
+  using Primitive = AABB_face_graph_triangle_primitive<TriangleMesh, VertexPointMap>;
+  using Tree = AABB_tree<AABB_traits<GeomTraits, Primitive> >;
+  using Side = Side_of_triangle_mesh<TriangleMesh, GeomTraits, VertexPointMap, Tree>;
+
+  const TriangleMesh& m_tm;
+  VertexPointMap m_vpm;
+  GeomTraits m_gt;
+  Tree m_tree;
+  std::unique_ptr<Side> m_side;
+
+public:
+  Triangle_mesh_oracle(const TriangleMesh& tm, VertexPointMap vpm, const GeomTraits& gt)
+    : m_tm(tm), m_vpm(vpm), m_gt(gt), m_tree(faces(tm).first, faces(tm).second, tm, vpm)
+  {
+    m_tree.accelerate_distance_queries();
+    m_side = std::make_unique<Side>(m_tree, m_gt);
+  }
+
+  const Tree& tree() const { return m_tree; }
+
+  // POSITIVE inside, NEGATIVE outside, ZERO on the surface.
+  Sign sign(const Coord3& p) const
+  {
+    switch((*m_side)(Point_3(p[0], p[1], p[2])))
+    {
+      case ON_BOUNDED_SIDE: return POSITIVE;
+      case ON_UNBOUNDED_SIDE: return NEGATIVE;
+      default: return ZERO;
+    }
+  }
+
+  // The crossing nearest to the inside end `p` of the segment from `p` (inside) to `q` (outside).
+  // Precondition: sign(p) == POSITIVE and sign(q) == NEGATIVE.
+  Crossing_parameter crossing(const Coord3& p, const Coord3& q) const
+  {
+    const Point_3 pp(p[0], p[1], p[2]), qq(q[0], q[1], q[2]);
+    const typename GeomTraits::Segment_3 segment(pp, qq);
+    std::vector<typename Primitive::Id> hits;
+    m_tree.all_intersected_primitives(segment, std::back_inserter(hits));
+    auto orientation = m_gt.orientation_3_object();
+    bool found = false;
+    Crossing_parameter best;
+    for(const auto f : hits)
+    {
+      const auto h = halfedge(f, m_tm);
+      const Point_3& t0 = get(m_vpm, source(h, m_tm));
+      const Point_3& t1 = get(m_vpm, target(h, m_tm));
+      const Point_3& t2 = get(m_vpm, target(next(h, m_tm), m_tm));
+      // A triangle coplanar with the segment, or touched only at an end, defines no crossing
+      // parameter; the surface's sign change is then carried by a non-coplanar neighbour.
+      const Orientation op = orientation(t0, t1, t2, pp), oq = orientation(t0, t1, t2, qq);
+      if(op == COPLANAR || oq == COPLANAR || op == oq)
+        continue;
+      const Crossing_parameter c(p, q, {Coord3{t0.x(), t0.y(), t0.z()}, Coord3{t1.x(), t1.y(), t1.z()},
+                                        Coord3{t2.x(), t2.y(), t2.z()}});
+      if(!found || compare_positions(c, true, best, true) == SMALLER)
+      {
+        best = c;
+        found = true;
+      }
+    }
+    if(!found)
+      best = midpoint_crossing(p, q);
+    return best;
+  }
+};
+
+} // namespace internal
+} // namespace BCC_mesh_3
+} // namespace CGAL
+
+#endif // CGAL_BCC_MESH_3_INTERNAL_ORACLES_TRIANGLE_MESH_ORACLE_H
