@@ -1,0 +1,546 @@
+// Copyright (c) 2026 BCC_mesh_3 developers.
+// This file is part of BCC_mesh_3, a CGAL-style package.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Author(s)     : BCC_mesh_3 developers
+
+#ifndef CGAL_BCC_MESH_3_INTERNAL_ANGLE_CERTIFICATE_H
+#define CGAL_BCC_MESH_3_INTERNAL_ANGLE_CERTIFICATE_H
+
+// The enumeration behind the angle guarantee (paper section 3.2, made complete). For each lattice
+// tetrahedron class, each sign pattern in {+,-,0}^4 and cut positions t in [lambda, 1 - lambda] on
+// each cut edge (what snapping leaves), it runs the mesher's own face rule, stencil table and
+// decomposition choice, and records the minimum dihedral angle of the inside part and of both parts.
+// Sampling gives the attained minimum; the interval branch and bound gives a proved lower bound over
+// the continuous range. Used by benchmark/BCC_mesh_3/Certificate/bcc_angle_bound.cpp and the tests.
+
+#include <CGAL/BCC_mesh_3/internal/build_bcc_lattice.h>
+#include <CGAL/BCC_mesh_3/internal/decompose_stencils.h>
+#include <CGAL/BCC_mesh_3/internal/dihedral_angles.h>
+#include <CGAL/BCC_mesh_3/internal/stencil_table.h>
+
+#include <CGAL/Interval_nt.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <iomanip>
+#include <mutex>
+#include <ostream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace CGAL {
+namespace BCC_mesh_3 {
+namespace internal {
+namespace certificate {
+
+struct Settings
+{
+  double lambda = 0.2;
+  int samples = 24;       // cut positions per cut edge
+  int threads = 2;
+  bool paper = false;     // the paper's reading: inside parts, at most three cut points
+  bool certify = false;   // interval branch and bound
+  double tolerance_deg = 0.04; // proved bound may lie this far below the sampled minimum
+};
+
+// A class of lattice tetrahedra and whether the lattice can cut it.
+struct Tet_class
+{
+  std::string name;
+  std::array<Coord3, 4> shape;
+  bool can_be_cut;
+};
+
+inline std::vector<Tet_class> tet_classes(bool paper)
+{
+  const auto regular = lattice_tet_class_shape(Lattice_tet_class::REGULAR);
+  const auto half_pyramid = lattice_tet_class_shape(Lattice_tet_class::BOX_BOUNDARY);
+  if(paper) // the paper's Fig. 11 classes: regular and the small cell's 1-depth-disparity tetrahedron
+    return {{"regular", regular, true}, {"small_cell_transition", half_pyramid, true}};
+  // The box-boundary half pyramids have every corner outside the input's bounding box (one cell of
+  // margin), so they are never cut.
+  return {{"regular", regular, true}, {"box_boundary", half_pyramid, false}};
+}
+
+struct Case_result
+{
+  std::string tet_class;
+  std::array<int, 4> signs{};
+  int cut_edges = 0;
+  double min_inside = 180, min_both = 180;          // sampled
+  std::array<double, 6> argmin_inside{}, argmin_both{}; // t per edge (from the inside end), -1 if uncut
+  double certified_inside = -1, certified_both = -1;  // proved lower bounds (with --certify)
+  std::size_t boxes = 0;
+};
+
+struct Report
+{
+  double min_inside = 180, min_both = 180;
+  double certified_inside = -1, certified_both = -1;
+  std::vector<Case_result> cases;
+};
+
+inline std::string pattern_string(const std::array<int, 4>& s)
+{
+  std::string r;
+  for(int v : s)
+    r += v > 0 ? '+' : (v < 0 ? '-' : '0');
+  return r;
+}
+
+inline std::vector<int> cut_edges_of(const std::array<int, 4>& s)
+{
+  std::vector<int> e;
+  for(int k = 0; k < 6; ++k)
+    if(s[stencil::edge_ends[k][0]] * s[stencil::edge_ends[k][1]] < 0)
+      e.push_back(k);
+  return e;
+}
+
+// Positions of corners and cut points for cut parameters t (from each edge's inside end).
+inline std::array<Coord3, 11> local_positions(const std::array<Coord3, 4>& shape, const std::array<int, 4>& s,
+                                              const std::array<double, 6>& t)
+{
+  std::array<Coord3, 11> pos{};
+  for(int i = 0; i < 4; ++i)
+    pos[i] = shape[i];
+  for(int k = 0; k < 6; ++k)
+  {
+    int i = stencil::edge_ends[k][0], j = stencil::edge_ends[k][1];
+    if(s[i] * s[j] >= 0)
+      continue;
+    if(s[i] < 0)
+      std::swap(i, j);
+    for(int c = 0; c < 3; ++c)
+      pos[4 + k][c] = shape[i][c] + t[k] * (shape[j][c] - shape[i][c]);
+  }
+  return pos;
+}
+
+// Face diagonal variants the mesher can pick. Ties between exact positions are broken by the
+// corners' global ids, which a class does not fix: every order of the four corners is tried.
+// `compare(e1, e2)` compares the parameters of cut edges e1, e2 (from their inside ends).
+template <class CompareEdges>
+std::vector<unsigned> face_bit_variants(const std::array<int, 4>& s, const CompareEdges& compare)
+{
+  const auto compare_from_lone = [&](int lone, int b0, int b1) {
+    const int r = compare(stencil::cut_vertex(lone, b0) - 4, stencil::cut_vertex(lone, b1) - 4);
+    const Comparison_result from_inside = r < 0 ? SMALLER : (r > 0 ? LARGER : EQUAL);
+    return s[lone] > 0 ? from_inside : Comparison_result(-int(from_inside));
+  };
+  std::array<int, 4> order = {0, 1, 2, 3};
+  std::vector<unsigned> variants;
+  do
+  {
+    variants.push_back(face_diagonal_bits(s, compare_from_lone, [&](int i) { return order[i]; }));
+  } while(std::next_permutation(order.begin(), order.end()));
+  std::sort(variants.begin(), variants.end());
+  variants.erase(std::unique(variants.begin(), variants.end()), variants.end());
+  return variants;
+}
+
+// For a box of parameters: the variants of every strict order of the cut parameters that the box
+// allows (the mesher's exact comparisons at any point of the box agree with one of them).
+template <class CompareIntervals>
+std::vector<unsigned> box_face_bit_variants(const std::array<int, 4>& s, const std::vector<int>& edges,
+                                            const CompareIntervals& certain)
+{
+  std::vector<int> order = edges;
+  std::sort(order.begin(), order.end());
+  std::vector<unsigned> variants;
+  do
+  {
+    std::array<int, 6> rank{};
+    bool allowed = true;
+    for(std::size_t i = 0; i < order.size(); ++i)
+      rank[order[i]] = int(i);
+    for(std::size_t i = 0; i < order.size() && allowed; ++i)
+      for(std::size_t j = i + 1; j < order.size(); ++j)
+        if(certain(order[i], order[j]) > 0) // the box says order[i] > order[j]
+          allowed = false;
+    if(!allowed)
+      continue;
+    const std::vector<unsigned> v =
+      face_bit_variants(s, [&](int e1, int e2) { return rank[e1] < rank[e2] ? -1 : (rank[e1] > rank[e2] ? 1 : 0); });
+    variants.insert(variants.end(), v.begin(), v.end());
+  } while(std::next_permutation(order.begin(), order.end()));
+  std::sort(variants.begin(), variants.end());
+  variants.erase(std::unique(variants.begin(), variants.end()), variants.end());
+  return variants;
+}
+
+struct Angles
+{
+  double inside, both;
+};
+
+// The mesher's decomposition for one configuration, worst over the variants it could take.
+inline Angles evaluate(const Tet_class& c, const std::array<int, 4>& s, const std::array<double, 6>& t)
+{
+  if(!stencil::is_cut_pattern(s))
+  {
+    const double a = min_dihedral_angle_deg(c.shape[0], c.shape[1], c.shape[2], c.shape[3]);
+    return {a, a};
+  }
+  std::array<Coord3, 11> pos = local_positions(c.shape, s, t);
+  const auto compare = [&](int e1, int e2) { return t[e1] < t[e2] ? -1 : (t[e1] > t[e2] ? 1 : 0); };
+  Angles worst{180, 180};
+  for(unsigned bits : face_bit_variants(s, compare))
+  {
+    const Chosen_decomposition d = choose_decomposition(stencil::find_stencil(s, bits), pos);
+    worst.inside = (std::min)(worst.inside, d.min_angle_inside);
+    worst.both = (std::min)(worst.both, (std::min)(d.min_angle_inside, d.min_angle_outside));
+  }
+  return worst;
+}
+
+inline double sample_value(const Settings& st, int k)
+{
+  return st.lambda + (1 - 2 * st.lambda) * double(k) / double(st.samples - 1);
+}
+
+inline void sample_case(const Settings& st, const Tet_class& c, Case_result& r)
+{
+  const std::vector<int> edges = cut_edges_of(r.signs);
+  r.cut_edges = int(edges.size());
+  std::array<double, 6> t;
+  t.fill(-1);
+  std::size_t total = 1;
+  for(std::size_t i = 0; i < edges.size(); ++i)
+    total *= std::size_t(st.samples);
+  for(std::size_t index = 0; index < total; ++index)
+  {
+    std::size_t rest = index;
+    for(int e : edges)
+    {
+      t[e] = sample_value(st, int(rest % std::size_t(st.samples)));
+      rest /= std::size_t(st.samples);
+    }
+    const Angles a = evaluate(c, r.signs, t);
+    if(a.inside < r.min_inside) { r.min_inside = a.inside; r.argmin_inside = t; }
+    if(a.both < r.min_both) { r.min_both = a.both; r.argmin_both = t; }
+  }
+}
+
+// ---- interval branch and bound -------------------------------------------------------------
+
+using I = Interval_nt<false>;
+using IVec = std::array<I, 3>;
+
+inline IVec isub(const IVec& a, const IVec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+inline IVec icross(const IVec& a, const IVec& b)
+{
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+inline I idot(const IVec& a, const IVec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+struct Bounds { double lo, hi; };
+
+// Bounds on the minimum dihedral angle (degrees) of a tetrahedron with interval corners; the same
+// formula as dihedral_angles_deg (angle between face normals), evaluated in interval arithmetic.
+// acos is monotone; a margin of 1e-12 rad covers libm's rounding of it.
+inline Bounds tet_min_angle_bounds(const IVec& p0, const IVec& p1, const IVec& p2, const IVec& p3)
+{
+  const IVec e01 = isub(p1, p0), e02 = isub(p2, p0), e03 = isub(p3, p0), e12 = isub(p2, p1), e13 = isub(p3, p1);
+  const I volume = idot(icross(e01, e02), e03);
+  if(volume.sup() <= 0)
+    return {0, 0};
+  const std::array<IVec, 4> n = {icross(e12, e13), icross(e02, e03), icross(e01, e03), icross(e01, e02)};
+  static const int opposite[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0, 1}};
+  static const double orientation[4] = {1., -1., 1., -1.};
+  const double to_deg = 180. / 3.14159265358979323846;
+  double lo = 180, hi = 180;
+  for(int e = 0; e < 6; ++e)
+  {
+    const int k = opposite[e][0], l = opposite[e][1];
+    const I nn = idot(n[k], n[k]) * idot(n[l], n[l]);
+    if(nn.inf() <= 0)
+      return {0, hi};
+    const I cosine = -(orientation[k] * orientation[l]) * idot(n[k], n[l]) / CGAL::sqrt(nn);
+    const double c_hi = (std::min)(1., cosine.sup()), c_lo = (std::max)(-1., cosine.inf());
+    lo = (std::min)(lo, (std::acos(c_hi) - 1e-12) * to_deg);
+    hi = (std::min)(hi, (std::acos(c_lo) + 1e-12) * to_deg);
+  }
+  if(volume.inf() <= 0)
+    lo = 0;
+  return {(std::max)(0., lo), hi};
+}
+
+inline Bounds cone_bounds(const stencil::Cone& cone, const std::array<IVec, 11>& pos)
+{
+  Bounds b{180, 180};
+  for(const stencil::Local_tet& t : cone)
+  {
+    const Bounds x = tet_min_angle_bounds(pos[t[0]], pos[t[1]], pos[t[2]], pos[t[3]]);
+    b.lo = (std::min)(b.lo, x.lo);
+    b.hi = (std::min)(b.hi, x.hi);
+  }
+  return b;
+}
+
+// A side's angle is the best of its cones (the mesher takes the best): max of the bounds.
+inline Bounds side_bounds(const std::vector<stencil::Cone>& cones, const std::array<IVec, 11>& pos)
+{
+  Bounds b{-1, -1};
+  for(const stencil::Cone& c : cones)
+  {
+    const Bounds x = cone_bounds(c, pos);
+    b.lo = (std::max)(b.lo, x.lo);
+    b.hi = (std::max)(b.hi, x.hi);
+  }
+  return b;
+}
+
+// Lower bounds of the inside angle and of the both-sides angle of whatever choose_decomposition
+// can pick when the parameters range over `box` (one interval per cut edge).
+inline Angles stencil_lower_bounds(const stencil::Stencil& st, std::array<IVec, 11> pos)
+{
+  if(st.cut_polygon_size == 4)
+  {
+    IVec c{I(0), I(0), I(0)};
+    for(int i = 0; i < 4; ++i)
+      for(int k = 0; k < 3; ++k)
+        c[k] += pos[st.cut_polygon[i]][k] / 4;
+    pos[stencil::steiner_vertex] = c;
+  }
+  struct Option_bounds { Bounds in, score; bool steiner; };
+  std::vector<Option_bounds> ob;
+  double free_lo = -1, steiner_lo = -1, steiner_hi = -1;
+  for(const stencil::Cut_option& o : st.options)
+  {
+    const Bounds in = side_bounds(o.inside_cones, pos), out = side_bounds(o.outside_cones, pos);
+    const Bounds score{(std::min)(in.lo, out.lo), (std::min)(in.hi, out.hi)};
+    ob.push_back({in, score, o.uses_steiner});
+    if(o.uses_steiner) { steiner_lo = score.lo; steiner_hi = score.hi; }
+    else free_lo = (std::max)(free_lo, score.lo);
+  }
+  // The chosen option scores at least the best Steiner-free score, and at least
+  // min(threshold, best of all) (see choose_decomposition).
+  const double both = (std::max)(free_lo, (std::min)(steiner_threshold_deg, (std::max)(free_lo, steiner_lo)));
+  // Inside: worst inside angle among the options that can be chosen.
+  double inside = 180;
+  const bool steiner_possible = steiner_hi >= 0 && free_lo < steiner_threshold_deg && steiner_hi > free_lo;
+  for(const Option_bounds& o : ob)
+  {
+    const bool possible = o.steiner ? steiner_possible : o.score.hi >= free_lo;
+    if(possible)
+      inside = (std::min)(inside, o.in.lo);
+  }
+  return {inside, both};
+}
+
+struct Box { std::array<double, 6> lo, hi; };
+
+inline Angles box_lower_bounds(const Tet_class& c, const std::array<int, 4>& s, const std::vector<int>& edges,
+                               const Box& box)
+{
+  Protect_FPU_rounding<true> guard;
+  std::array<IVec, 11> pos;
+  std::array<I, 6> t;
+  for(int e : edges)
+    t[e] = I(box.lo[e], box.hi[e]);
+  for(int i = 0; i < 4; ++i)
+    pos[i] = {I(c.shape[i][0]), I(c.shape[i][1]), I(c.shape[i][2])};
+  for(int e : edges)
+  {
+    int i = stencil::edge_ends[e][0], j = stencil::edge_ends[e][1];
+    if(s[i] < 0)
+      std::swap(i, j);
+    for(int k = 0; k < 3; ++k)
+      pos[4 + e][k] = I(c.shape[i][k]) + t[e] * (I(c.shape[j][k]) - I(c.shape[i][k]));
+  }
+  const auto certain = [&](int e1, int e2) {
+    const I d = t[e1] - t[e2];
+    return d.sup() < 0 ? -1 : (d.inf() > 0 ? 1 : 0);
+  };
+  Angles worst{180, 180};
+  for(unsigned bits : box_face_bit_variants(s, edges, certain))
+  {
+    const Angles a = stencil_lower_bounds(stencil::find_stencil(s, bits), pos);
+    worst.inside = (std::min)(worst.inside, a.inside);
+    worst.both = (std::min)(worst.both, a.both);
+  }
+  return worst;
+}
+
+// Splits boxes until each one's lower bounds reach the targets (or the box is tiny).
+inline void certify_case(const Settings& st, const Tet_class& c, double target_inside, double target_both,
+                         Case_result& r)
+{
+  const std::vector<int> edges = cut_edges_of(r.signs);
+  if(edges.empty())
+  {
+    r.certified_inside = r.min_inside;
+    r.certified_both = r.min_both;
+    return;
+  }
+  Box root;
+  for(int e : edges)
+  {
+    root.lo[e] = st.lambda;
+    root.hi[e] = 1 - st.lambda;
+  }
+  std::vector<Box> stack(1, root);
+  r.certified_inside = r.certified_both = 180;
+  const double min_width = 1e-5;
+  while(!stack.empty())
+  {
+    const Box b = stack.back();
+    stack.pop_back();
+    ++r.boxes;
+    const Angles a = box_lower_bounds(c, r.signs, edges, b);
+    int widest = edges.front();
+    for(int e : edges)
+      if(b.hi[e] - b.lo[e] > b.hi[widest] - b.lo[widest])
+        widest = e;
+    const bool done = (a.inside >= target_inside && a.both >= target_both) ||
+                      b.hi[widest] - b.lo[widest] < min_width;
+    if(done)
+    {
+      r.certified_inside = (std::min)(r.certified_inside, a.inside);
+      r.certified_both = (std::min)(r.certified_both, a.both);
+      continue;
+    }
+    Box left = b, right = b;
+    const double mid = (b.lo[widest] + b.hi[widest]) / 2;
+    left.hi[widest] = mid;
+    right.lo[widest] = mid;
+    stack.push_back(left);
+    stack.push_back(right);
+  }
+}
+
+// Runs `job(i)` for i in [0, n) on `threads` threads.
+template <class Job>
+void parallel_for(std::size_t n, int threads, const Job& job)
+{
+  std::mutex m;
+  std::size_t next = 0;
+  std::vector<std::thread> pool;
+  for(int k = 0; k < threads; ++k)
+    pool.emplace_back([&] {
+      for(;;)
+      {
+        std::size_t i;
+        {
+          std::lock_guard<std::mutex> lock(m);
+          if(next >= n) return;
+          i = next++;
+        }
+        job(i);
+      }
+    });
+  for(std::thread& th : pool)
+    th.join();
+}
+
+inline Report run(const Settings& st)
+{
+  Report report;
+  std::vector<Tet_class> classes = tet_classes(st.paper);
+  std::vector<std::size_t> class_of;
+  for(std::size_t ci = 0; ci < classes.size(); ++ci)
+    for(int p = 0; p < 81; ++p)
+    {
+      const std::array<int, 4> s = stencil::pattern_signs(p);
+      const bool cut = stencil::is_cut_pattern(s);
+      if(cut && !classes[ci].can_be_cut)
+        continue;
+      if(st.paper && cut_edges_of(s).size() > 3)
+        continue;
+      Case_result r;
+      r.tet_class = classes[ci].name;
+      r.signs = s;
+      report.cases.push_back(r);
+      class_of.push_back(ci);
+    }
+  stencil::stencil_table(); // built once before the threads start
+  parallel_for(report.cases.size(), st.threads,
+               [&](std::size_t i) { sample_case(st, classes[class_of[i]], report.cases[i]); });
+  for(const Case_result& r : report.cases)
+  {
+    report.min_inside = (std::min)(report.min_inside, r.min_inside);
+    report.min_both = (std::min)(report.min_both, r.min_both);
+  }
+  if(st.certify)
+  {
+    const double ti = report.min_inside - st.tolerance_deg, tb = report.min_both - st.tolerance_deg;
+    parallel_for(report.cases.size(), st.threads,
+                 [&](std::size_t i) { certify_case(st, classes[class_of[i]], ti, tb, report.cases[i]); });
+    report.certified_inside = report.certified_both = 180;
+    for(const Case_result& r : report.cases)
+    {
+      report.certified_inside = (std::min)(report.certified_inside, r.certified_inside);
+      report.certified_both = (std::min)(report.certified_both, r.certified_both);
+    }
+  }
+  return report;
+}
+
+inline void write_json(std::ostream& os, const Settings& st, const Report& r)
+{
+  os << std::setprecision(6) << std::fixed;
+  os << "{\n  \"lambda\": " << st.lambda << ",\n  \"samples\": " << st.samples
+     << ",\n  \"paper\": " << (st.paper ? "true" : "false")
+     << ",\n  \"min_dihedral_deg\": " << r.min_inside << ",\n  \"min_dihedral_deg_both\": " << r.min_both;
+  if(st.certify)
+    os << ",\n  \"certified_min_dihedral_deg\": " << r.certified_inside
+       << ",\n  \"certified_min_dihedral_deg_both\": " << r.certified_both;
+  os << ",\n  \"cases\": [";
+  for(std::size_t i = 0; i < r.cases.size(); ++i)
+  {
+    const Case_result& c = r.cases[i];
+    const auto params = [&](const std::array<double, 6>& t) {
+      std::string s = "[";
+      bool first = true;
+      for(int e = 0; e < 6; ++e)
+        if(c.signs[stencil::edge_ends[e][0]] * c.signs[stencil::edge_ends[e][1]] < 0)
+        {
+          s += (first ? "" : ", ") + std::string("{\"edge\": \"") + char('0' + stencil::edge_ends[e][0]) +
+               char('0' + stencil::edge_ends[e][1]) + "\", \"t\": " + std::to_string(t[e]) + "}";
+          first = false;
+        }
+      return s + "]";
+    };
+    os << (i ? "," : "") << "\n    {\"class\": \"" << c.tet_class << "\", \"signs\": \"" << pattern_string(c.signs)
+       << "\", \"cut_edges\": " << c.cut_edges << ", \"min_dihedral_deg\": " << c.min_inside
+       << ", \"min_dihedral_deg_both\": " << c.min_both;
+    if(st.certify)
+      os << ", \"certified_min_dihedral_deg\": " << c.certified_inside
+         << ", \"certified_min_dihedral_deg_both\": " << c.certified_both << ", \"boxes\": " << c.boxes;
+    os << ", \"argmin\": " << params(c.argmin_inside) << ", \"argmin_both\": " << params(c.argmin_both) << "}";
+  }
+  os << "\n  ]\n}\n";
+}
+
+inline void write_text(std::ostream& os, const Settings& st, const Report& r)
+{
+  os << std::setprecision(4) << std::fixed;
+  os << "lambda " << st.lambda << ", " << st.samples << " samples per cut edge"
+     << (st.paper ? ", paper's reading" : ", this package's rules") << "\n";
+  os << "class                  signs cuts  inside     both";
+  if(st.certify) os << "   proved_in proved_both";
+  os << "\n";
+  for(const Case_result& c : r.cases)
+  {
+    if(c.cut_edges == 0 && stencil::is_cut_pattern(c.signs))
+      continue;
+    os << std::left << std::setw(22) << c.tet_class << " " << pattern_string(c.signs) << "  " << c.cut_edges
+       << "   " << std::right << std::setw(8) << c.min_inside << " " << std::setw(8) << c.min_both;
+    if(st.certify) os << "  " << std::setw(9) << c.certified_inside << " " << std::setw(9) << c.certified_both;
+    os << "\n";
+  }
+  os << "min_dihedral_deg " << r.min_inside << "\nmin_dihedral_deg_both " << r.min_both << "\n";
+  if(st.certify)
+    os << "certified_min_dihedral_deg " << r.certified_inside << "\ncertified_min_dihedral_deg_both "
+       << r.certified_both << "\n";
+}
+
+} // namespace certificate
+} // namespace internal
+} // namespace BCC_mesh_3
+} // namespace CGAL
+
+#endif // CGAL_BCC_MESH_3_INTERNAL_ANGLE_CERTIFICATE_H
