@@ -43,6 +43,7 @@ struct Settings
   bool paper = false;     // the paper's reading: inside parts, at most three cut points
   bool certify = false;   // interval branch and bound
   double tolerance_deg = 0.04; // proved bound may lie this far below the sampled minimum
+  std::size_t max_boxes_per_case = 4000000;
 };
 
 // A class of lattice tetrahedra and whether the lattice can cut it.
@@ -365,7 +366,9 @@ inline Angles box_lower_bounds(const Tet_class& c, const std::array<int, 4>& s, 
   return worst;
 }
 
-// Splits boxes until each one's lower bounds reach the targets (or the box is tiny).
+// Best-first branch and bound: always splits the box with the smallest lower bound, until every
+// remaining box reaches the targets or the box budget runs out; the case's proved bound is the
+// smallest lower bound left (a valid bound at any point of the search).
 inline void certify_case(const Settings& st, const Tet_class& c, double target_inside, double target_both,
                          Case_result& r)
 {
@@ -376,39 +379,50 @@ inline void certify_case(const Settings& st, const Tet_class& c, double target_i
     r.certified_both = r.min_both;
     return;
   }
+  struct Node
+  {
+    Box box;
+    Angles lower;
+    double key; // how far below its targets the box still is
+  };
+  const auto make_node = [&](const Box& b) {
+    const Angles a = box_lower_bounds(c, r.signs, edges, b);
+    return Node{b, a, (std::min)(a.inside - target_inside, a.both - target_both)};
+  };
+  const auto later = [](const Node& x, const Node& y) { return x.key > y.key; };
   Box root;
   for(int e : edges)
   {
     root.lo[e] = st.lambda;
     root.hi[e] = 1 - st.lambda;
   }
-  std::vector<Box> stack(1, root);
-  r.certified_inside = r.certified_both = 180;
-  const double min_width = 1e-5;
-  while(!stack.empty())
+  std::vector<Node> heap(1, make_node(root));
+  r.boxes = 1;
+  while(heap.front().key < 0 && r.boxes < st.max_boxes_per_case)
   {
-    const Box b = stack.back();
-    stack.pop_back();
-    ++r.boxes;
-    const Angles a = box_lower_bounds(c, r.signs, edges, b);
+    std::pop_heap(heap.begin(), heap.end(), later);
+    const Box b = heap.back().box;
+    heap.pop_back();
     int widest = edges.front();
     for(int e : edges)
       if(b.hi[e] - b.lo[e] > b.hi[widest] - b.lo[widest])
         widest = e;
-    const bool done = (a.inside >= target_inside && a.both >= target_both) ||
-                      b.hi[widest] - b.lo[widest] < min_width;
-    if(done)
-    {
-      r.certified_inside = (std::min)(r.certified_inside, a.inside);
-      r.certified_both = (std::min)(r.certified_both, a.both);
-      continue;
-    }
-    Box left = b, right = b;
     const double mid = (b.lo[widest] + b.hi[widest]) / 2;
+    Box left = b, right = b;
     left.hi[widest] = mid;
     right.lo[widest] = mid;
-    stack.push_back(left);
-    stack.push_back(right);
+    for(const Box& child : {left, right})
+    {
+      heap.push_back(make_node(child));
+      std::push_heap(heap.begin(), heap.end(), later);
+      ++r.boxes;
+    }
+  }
+  r.certified_inside = r.certified_both = 180;
+  for(const Node& n : heap)
+  {
+    r.certified_inside = (std::min)(r.certified_inside, n.lower.inside);
+    r.certified_both = (std::min)(r.certified_both, n.lower.both);
   }
 }
 

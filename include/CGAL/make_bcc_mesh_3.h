@@ -1,0 +1,291 @@
+// Copyright (c) 2026 BCC_mesh_3 developers.
+// This file is part of BCC_mesh_3, a CGAL-style package.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Author(s)     : BCC_mesh_3 developers
+
+#ifndef CGAL_MAKE_BCC_MESH_3_H
+#define CGAL_MAKE_BCC_MESH_3_H
+
+#include <CGAL/BCC_mesh_3/Default_c3t3.h>
+#include <CGAL/BCC_mesh_3/Tetrahedron_soup.h>
+#include <CGAL/BCC_mesh_3/named_parameters.h>
+#include <CGAL/BCC_mesh_3/internal/BCC_mesher_3.h>
+#include <CGAL/BCC_mesh_3/internal/build_c3t3.h>
+#include <CGAL/BCC_mesh_3/internal/certified_bounds.h>
+#include <CGAL/BCC_mesh_3/internal/oracles/Triangle_mesh_oracle.h>
+
+#include <CGAL/Default.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Real_timer.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <stdexcept>
+#include <type_traits>
+#include <vector>
+
+namespace CGAL {
+namespace BCC_mesh_3 {
+namespace internal {
+
+template <class T>
+struct Is_named_parameters : std::false_type {};
+template <class T, class Tag, class Base>
+struct Is_named_parameters<Named_function_parameters<T, Tag, Base> > : std::true_type {};
+
+template <class NamedParameters>
+Mesher_settings mesher_settings(const NamedParameters& np)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  Mesher_settings s;
+  s.lambda = choose_parameter(get_parameter(np, internal_np::lambda), s.lambda);
+  s.max_depth = choose_parameter(get_parameter(np, internal_np::max_depth), s.max_depth);
+  s.domain = choose_parameter(get_parameter(np, internal_np::domain), s.domain);
+  return s;
+}
+
+// Runs the pipeline on a closed triangle mesh; throws std::invalid_argument on input it cannot mesh.
+template <class TriangleMesh, class VertexPointMap, class GeomTraits, class Point_3>
+void mesh_triangle_mesh(const TriangleMesh& tm, VertexPointMap vpm, const GeomTraits& gt,
+                        const Mesher_settings& settings, Statistics* stats, Tetrahedron_soup<Point_3>& soup)
+{
+  if(faces(tm).first == faces(tm).second)
+    throw std::invalid_argument("the input surface has no faces");
+  if(!CGAL::is_triangle_mesh(tm))
+  {
+    Surface_mesh<typename GeomTraits::Point_3> triangulated;
+    copy_face_graph(tm, triangulated, parameters::vertex_point_map(vpm));
+    Polygon_mesh_processing::triangulate_faces(triangulated, parameters::geom_traits(gt));
+    mesh_triangle_mesh(triangulated, triangulated.points(), gt, settings, stats, soup);
+    return;
+  }
+  if(!CGAL::is_closed(tm))
+    throw std::invalid_argument("the input surface is not closed (it has border edges)");
+
+  Real_timer timer;
+  timer.start();
+  using Oracle = Triangle_mesh_oracle<TriangleMesh, GeomTraits, VertexPointMap>;
+  const Oracle oracle(tm, vpm, gt);
+  timer.stop();
+
+  BCC_mesher_3<Oracle> mesher(oracle, settings);
+  mesher(Polygon_mesh_processing::bbox(tm, parameters::vertex_point_map(vpm).geom_traits(gt)), soup);
+  if(stats)
+  {
+    *stats = mesher.statistics();
+    stats->input_faces = std::size_t(num_faces(tm));
+    stats->timings_s.insert(stats->timings_s.begin(), {"oracle", timer.time()});
+    stats->certified_min_dihedral_deg = certified_min_dihedral_deg(settings);
+  }
+}
+
+template <class NamedParameters>
+Statistics* statistics_of(const NamedParameters& np)
+{
+  return parameters::choose_parameter<Statistics*>(parameters::get_parameter(np, internal_np::statistics));
+}
+
+template <class TriangleMesh, class NamedParameters, class Point_3>
+void mesh_triangle_mesh(const TriangleMesh& tm, const NamedParameters& np, Tetrahedron_soup<Point_3>& soup)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
+  const GT gt = choose_parameter<GT>(get_parameter(np, internal_np::geom_traits));
+  mesh_triangle_mesh(tm, choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, tm)),
+                     gt, mesher_settings(np), statistics_of(np), soup);
+}
+
+// A polygon soup becomes a closed triangle mesh through CGAL's soup repair and orientation;
+// a soup that does not bound a volume that way is rejected.
+template <class PointRange, class PolygonRange, class NamedParameters, class Point_3>
+void mesh_polygon_soup(const PointRange& points, const PolygonRange& polygons, const NamedParameters& np,
+                       Tetrahedron_soup<Point_3>& soup)
+{
+  using Input_point = typename std::iterator_traits<typename PointRange::const_iterator>::value_type;
+  std::vector<Input_point> pts(points.begin(), points.end());
+  std::vector<std::vector<std::size_t> > polys;
+  polys.reserve(polygons.size());
+  for(const auto& p : polygons)
+    polys.emplace_back(p.begin(), p.end());
+  Polygon_mesh_processing::repair_polygon_soup(pts, polys);
+  if(polys.empty())
+    throw std::invalid_argument("the input surface has no valid faces");
+  if(!Polygon_mesh_processing::orient_polygon_soup(pts, polys) ||
+     !Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polys))
+    throw std::invalid_argument("the input surface is not a closed, orientable 2-manifold");
+  Surface_mesh<Input_point> sm;
+  Polygon_mesh_processing::polygon_soup_to_polygon_mesh(pts, polys, sm);
+  mesh_triangle_mesh(sm, np, soup);
+}
+
+template <class C3T3, class Point_3>
+C3T3 soup_to_c3t3(const Tetrahedron_soup<Point_3>& soup, Statistics* stats)
+{
+  Real_timer timer;
+  timer.start();
+  C3T3 c3t3;
+  if(!build_c3t3(soup, c3t3))
+    throw std::runtime_error("BCC_mesh_3: the tetrahedra do not form a valid triangulation (please report)");
+  if(stats)
+    stats->timings_s.emplace_back("c3t3", timer.time());
+  return c3t3;
+}
+
+} // namespace internal
+
+/// \ingroup PkgBCCMesh3Ref
+/// \brief meshes the volume bounded by `tm` with tetrahedra and returns them as arrays.
+///
+/// Same as `CGAL::make_bcc_mesh_3()`, without building a C3T3: the fastest path when only the
+/// tetrahedra (or a file) are needed.
+/// \tparam TriangleMesh model of `FaceListGraph`; closed.
+/// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters", see `make_bcc_mesh_3()`.
+/// \throws std::invalid_argument when the input has no faces, is not closed, has no extent,
+/// or an option is out of range.
+template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+auto make_tetrahedron_soup(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
+  -> Tetrahedron_soup<typename GetGeomTraits<TriangleMesh, NamedParameters>::type::Point_3>
+{
+  Tetrahedron_soup<typename GetGeomTraits<TriangleMesh, NamedParameters>::type::Point_3> soup;
+  internal::mesh_triangle_mesh(tm, np, soup);
+  return soup;
+}
+
+/// \ingroup PkgBCCMesh3Ref
+/// \brief meshes the volume bounded by a polygon soup with tetrahedra and returns them as arrays.
+/// \tparam PointRange a model of `Range` of points
+/// \tparam PolygonRange a model of `Range` of ranges of indices into `points`
+/// \throws std::invalid_argument when the soup does not bound a volume (see `make_bcc_mesh_3()`).
+template <class PointRange, class PolygonRange, class NamedParameters = parameters::Default_named_parameters
+#ifndef DOXYGEN_RUNNING
+          , std::enable_if_t<!internal::Is_named_parameters<PolygonRange>::value, int> = 0
+#endif
+          >
+auto make_tetrahedron_soup(const PointRange& points, const PolygonRange& polygons,
+                           const NamedParameters& np = parameters::default_values())
+  -> Tetrahedron_soup<typename std::iterator_traits<typename PointRange::const_iterator>::value_type>
+{
+  Tetrahedron_soup<typename std::iterator_traits<typename PointRange::const_iterator>::value_type> soup;
+  internal::mesh_polygon_soup(points, polygons, np, soup);
+  return soup;
+}
+
+} // namespace BCC_mesh_3
+
+/// \ingroup PkgBCCMesh3Ref
+/// \brief generates a tetrahedral mesh of guaranteed quality of the volume bounded by `tm`
+/// (Wang and Yu's feature-sensitive BCC method).
+///
+/// The triangulation of the result fills the lattice box: the cells inside the surface are in the
+/// complex with subdomain index 1 (`BCC_mesh_3::inside_subdomain_index`), the cells between the
+/// surface and the box have subdomain index 0, or 2 (`BCC_mesh_3::outside_subdomain_index`, in the
+/// complex) when `domain` asks for the exterior. Facets between different subdomain indices are in
+/// the complex. Every cell is positively oriented and its smallest dihedral angle is at least the
+/// bound that `bcc_angle_bound --certify` proves for the settings (reported in `statistics`).
+/// Do not pass the result to `refine_mesh_3()`, the perturber or the exuder: the triangulation is
+/// not a regular (weighted Delaunay) triangulation.
+///
+/// \tparam C3T3 a `Mesh_complex_3_in_triangulation_3`; default `BCC_mesh_3::Default_c3t3<K>`,
+///         with `K` the kernel of the input points.
+/// \tparam TriangleMesh model of `FaceListGraph`. It must be closed; faces that are not triangles
+///         are triangulated first.
+/// \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+///
+/// \param tm the input surface
+/// \param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{lambda}
+///     \cgalParamDescription{snap threshold: a cut point closer than `lambda` times its edge's length to
+///       a lattice node snaps to it (the node's sign becomes 0)}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.2}
+///     \cgalParamExtra{must lie in (0, 0.5); compared exactly as the double it is. Larger values give
+///       larger angle bounds and a bumpier boundary.}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{max_depth}
+///     \cgalParamDescription{depth of the lattice: 2^`max_depth` cells along the longest side of the
+///       bounding cube (which has one cell of margin around the input)}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{6}
+///     \cgalParamExtra{must lie in [2, 10]}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{domain}
+///     \cgalParamDescription{which side of the surface is meshed: `Domain::INSIDE`, `Domain::OUTSIDE`
+///       (between the surface and the box, as the paper's Fig. 30) or `Domain::BOTH`}
+///     \cgalParamType{`CGAL::BCC_mesh_3::Domain`}
+///     \cgalParamDefault{`Domain::INSIDE`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{statistics}
+///     \cgalParamDescription{where to write sizes, per-stage times and the certified angle bound}
+///     \cgalParamType{`CGAL::BCC_mesh_3::Statistics*`}
+///     \cgalParamDefault{`nullptr`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tm`}
+///     \cgalParamType{a class model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+///                    as key type and `%Point_3` as value type}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{an instance of a geometric traits class}
+///     \cgalParamType{a class model of `BCCMeshTraits_3`}
+///     \cgalParamDefault{a \cgal Kernel deduced from the point type, using `CGAL::Kernel_traits`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \throws std::invalid_argument when the input has no faces, is not closed, has no extent, or an
+///         option is out of range; the message names the problem.
+template <class C3T3 = Default, class TriangleMesh,
+          class NamedParameters = parameters::Default_named_parameters>
+#ifdef DOXYGEN_RUNNING
+C3T3
+#else
+typename Default::Get<C3T3, BCC_mesh_3::Default_c3t3<typename Kernel_traits<
+  typename boost::property_traits<typename GetVertexPointMap<TriangleMesh, NamedParameters>::const_type>::value_type>::Kernel> >::type
+#endif
+make_bcc_mesh_3(const TriangleMesh& tm, const NamedParameters& np = parameters::default_values())
+{
+  using K = typename Kernel_traits<typename boost::property_traits<
+    typename GetVertexPointMap<TriangleMesh, NamedParameters>::const_type>::value_type>::Kernel;
+  using Result = typename Default::Get<C3T3, BCC_mesh_3::Default_c3t3<K> >::type;
+  const auto soup = BCC_mesh_3::make_tetrahedron_soup(tm, np);
+  return BCC_mesh_3::internal::soup_to_c3t3<Result>(soup, BCC_mesh_3::internal::statistics_of(np));
+}
+
+/// \ingroup PkgBCCMesh3Ref
+/// \brief same as above for a polygon soup (points and polygons of indices into `points`). The soup
+/// is repaired and oriented with \cgal's polygon soup functions and must then form a closed
+/// 2-manifold.
+template <class C3T3 = Default, class PointRange, class PolygonRange,
+          class NamedParameters = parameters::Default_named_parameters
+#ifndef DOXYGEN_RUNNING
+          , std::enable_if_t<!BCC_mesh_3::internal::Is_named_parameters<PolygonRange>::value, int> = 0
+#endif
+          >
+#ifdef DOXYGEN_RUNNING
+C3T3
+#else
+typename Default::Get<C3T3, BCC_mesh_3::Default_c3t3<typename Kernel_traits<
+  typename std::iterator_traits<typename PointRange::const_iterator>::value_type>::Kernel> >::type
+#endif
+make_bcc_mesh_3(const PointRange& points, const PolygonRange& polygons,
+                const NamedParameters& np = parameters::default_values())
+{
+  using K = typename Kernel_traits<typename std::iterator_traits<typename PointRange::const_iterator>::value_type>::Kernel;
+  using Result = typename Default::Get<C3T3, BCC_mesh_3::Default_c3t3<K> >::type;
+  const auto soup = BCC_mesh_3::make_tetrahedron_soup(points, polygons, np);
+  return BCC_mesh_3::internal::soup_to_c3t3<Result>(soup, BCC_mesh_3::internal::statistics_of(np));
+}
+
+} // namespace CGAL
+
+#endif // CGAL_MAKE_BCC_MESH_3_H
