@@ -1,0 +1,559 @@
+// Copyright (c) 2026 BCC_mesh_3 developers.
+// This file is part of BCC_mesh_3, a CGAL-style package.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Author(s)     : BCC_mesh_3 developers
+
+// Tests of stage 7 (build_c3t3), of the validation checks and of the quality module, on soups built
+// by hand: decompositions of a cube and Kuhn (Freudenthal) grids of 6 tetrahedra per cube.
+
+#include <CGAL/BCC_mesh_3/Default_c3t3.h>
+#include <CGAL/BCC_mesh_3/Tetrahedron_soup.h>
+#include <CGAL/BCC_mesh_3/internal/build_c3t3.h>
+#include <CGAL/BCC_mesh_3/internal/validation.h>
+#include <CGAL/BCC_mesh_3/mesh_quality.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <functional>
+#include <iterator>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point;
+typedef CGAL::BCC_mesh_3::Tetrahedron_soup<Point> Soup;
+typedef CGAL::BCC_mesh_3::Default_c3t3<K> C3t3;
+typedef C3t3::Triangulation Tr;
+// the same complex with integral surface patch indices
+typedef CGAL::Mesh_complex_3_in_triangulation_3<
+  CGAL::Mesh_triangulation_3<CGAL::Labeled_mesh_domain_3<K, int, int> >::type> C3t3_int_patches;
+
+using CGAL::BCC_mesh_3::internal::build_c3t3;
+using CGAL::BCC_mesh_3::internal::is_valid_c3t3;
+using CGAL::BCC_mesh_3::internal::is_valid_tetrahedron_soup;
+
+// Kuhn grid of nc^3 cubes of size 1 (6 tetrahedra each, the same split in every cube, so it conforms);
+// `label` maps a tetrahedron centroid to its subdomain index.
+Soup kuhn_grid(const int nc, const std::function<int(double, double, double)>& label)
+{
+  Soup s;
+  const int np = nc + 1;
+  auto id = [np](int i, int j, int k) { return std::size_t(i) + std::size_t(np) * (std::size_t(j) + std::size_t(np) * k); };
+  for(int k = 0; k < np; ++k)
+    for(int j = 0; j < np; ++j)
+      for(int i = 0; i < np; ++i)
+        s.points.emplace_back(i, j, k);
+  static const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for(int k = 0; k < nc; ++k)
+    for(int j = 0; j < nc; ++j)
+      for(int i = 0; i < nc; ++i)
+        for(const auto& perm : perms)
+        {
+          int o[3] = {i, j, k};
+          std::array<std::size_t, 4> T;
+          T[0] = id(o[0], o[1], o[2]);
+          for(int step = 0; step < 3; ++step)
+          {
+            ++o[perm[step]];
+            T[step + 1] = id(o[0], o[1], o[2]);
+          }
+          if(CGAL::orientation(s.points[T[0]], s.points[T[1]], s.points[T[2]], s.points[T[3]]) != CGAL::POSITIVE)
+            std::swap(T[2], T[3]);
+          double c[3] = {0, 0, 0};
+          for(std::size_t v : T)
+            for(int d = 0; d < 3; ++d)
+              c[d] += s.points[v][d] / 4;
+          s.tetrahedra.push_back(T);
+          s.subdomain_indices.push_back(label(c[0], c[1], c[2]));
+        }
+  return s;
+}
+
+// 4x4x4 cubes, labelled 1 inside the sphere of radius 1.5 around the center, `outside` elsewhere
+Soup sphere_grid(const int outside)
+{
+  return kuhn_grid(4, [outside](double x, double y, double z) {
+    return ((x - 2) * (x - 2) + (y - 2) * (y - 2) + (z - 2) * (z - 2) < 1.5 * 1.5) ? 1 : outside;
+  });
+}
+
+// Brute force: the triangles between two tetrahedra with different labels, or on the hull of a
+// tetrahedron with a nonzero label.
+std::size_t count_label_boundary_triangles(const Soup& s)
+{
+  std::map<std::array<std::size_t, 3>, std::vector<int> > faces;
+  for(std::size_t t = 0; t < s.tetrahedra.size(); ++t)
+    for(int k = 0; k < 4; ++k)
+    {
+      std::array<std::size_t, 3> f;
+      int n = 0;
+      for(int j = 0; j < 4; ++j)
+        if(j != k)
+          f[n++] = s.tetrahedra[t][j];
+      std::sort(f.begin(), f.end());
+      faces[f].push_back(s.subdomain_indices[t]);
+    }
+  std::size_t count = 0;
+  for(const auto& f : faces)
+    count += (f.second.size() == 1) ? (f.second[0] != 0) : (f.second[0] != f.second[1]);
+  return count;
+}
+
+std::size_t count_label(const Soup& s, const int label)
+{
+  return std::size_t(std::count(s.subdomain_indices.begin(), s.subdomain_indices.end(), label));
+}
+
+Soup corner_tetrahedron()
+{
+  Soup s;
+  s.points = {Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(0, 0, 1)};
+  s.tetrahedra = {{0, 1, 2, 3}};
+  s.subdomain_indices = {1};
+  return s;
+}
+
+// The 5-tetrahedron split of the unit cube: the regular tetrahedron on the even corners, and four
+// corner tetrahedra. Corner c of the cube is (c & 1, (c >> 1) & 1, (c >> 2) & 1).
+Soup five_tet_cube()
+{
+  Soup s;
+  for(int c = 0; c < 8; ++c)
+    s.points.emplace_back(c & 1, (c >> 1) & 1, (c >> 2) & 1);
+  const std::array<std::array<std::size_t, 4>, 5> tets = {{{0, 3, 5, 6}, {1, 0, 3, 5}, {2, 0, 6, 3}, {4, 0, 5, 6}, {7, 3, 6, 5}}};
+  for(std::array<std::size_t, 4> T : tets)
+  {
+    if(CGAL::orientation(s.points[T[0]], s.points[T[1]], s.points[T[2]], s.points[T[3]]) != CGAL::POSITIVE)
+      std::swap(T[2], T[3]);
+    s.tetrahedra.push_back(T);
+    s.subdomain_indices.push_back(0);
+  }
+  s.subdomain_indices[0] = 1; // the central tetrahedron
+  return s;
+}
+
+template <class C>
+void expect_valid_build(const Soup& soup, C& c3t3, const std::size_t cells_in_complex)
+{
+  std::string why;
+  EXPECT_TRUE(is_valid_tetrahedron_soup(soup, &why)) << why;
+  ASSERT_TRUE(build_c3t3(soup, c3t3));
+  EXPECT_TRUE(is_valid_c3t3(c3t3, &why)) << why;
+  EXPECT_EQ(c3t3.triangulation().number_of_finite_cells(), soup.tetrahedra.size());
+  EXPECT_EQ(c3t3.number_of_cells_in_complex(), cells_in_complex);
+  EXPECT_EQ(c3t3.number_of_facets_in_complex(), count_label_boundary_triangles(soup));
+}
+
+// Vertices on a facet of the complex have dimension 2, the others 3.
+template <class C>
+void expect_vertex_dimensions(const C& c3t3)
+{
+  const auto& tr = c3t3.triangulation();
+  std::set<typename C::Vertex_handle> on_surface;
+  for(auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f)
+    for(int i = 1; i < 4; ++i)
+      on_surface.insert(f->first->vertex((f->second + i) & 3));
+  for(auto v : tr.finite_vertex_handles())
+    EXPECT_EQ(v->in_dimension(), on_surface.count(v) ? 2 : 3);
+}
+
+// --- build_c3t3 and is_valid_c3t3 on valid soups -----------------------------------------------
+
+TEST(BuildC3t3, KuhnCubeOneTetrahedronLabelled)
+{
+  Soup soup = kuhn_grid(1, [](double, double, double) { return 0; });
+  ASSERT_EQ(soup.tetrahedra.size(), 6u);
+  soup.subdomain_indices[2] = 1;
+  C3t3 c3t3;
+  expect_valid_build(soup, c3t3, 1);
+  EXPECT_EQ(c3t3.number_of_facets_in_complex(), 4u);
+  EXPECT_EQ(c3t3.triangulation().number_of_vertices(), 8u);
+  // 6 finite cells + one infinite cell per hull triangle (2 per cube face)
+  EXPECT_EQ(c3t3.triangulation().number_of_cells(), 6u + 12u);
+  for(auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f)
+    EXPECT_EQ(c3t3.surface_patch_index(*f), std::make_pair(0, 1));
+  expect_vertex_dimensions(c3t3);
+}
+
+TEST(BuildC3t3, FiveTetrahedronCube)
+{
+  const Soup soup = five_tet_cube();
+  C3t3 c3t3;
+  expect_valid_build(soup, c3t3, 1);
+  EXPECT_EQ(c3t3.number_of_facets_in_complex(), 4u);
+  expect_vertex_dimensions(c3t3);
+  EXPECT_NEAR(CGAL::BCC_mesh_3::volume(c3t3, 1), 1. / 3., 1e-15);
+  EXPECT_NEAR(CGAL::BCC_mesh_3::volume(c3t3, 0), 2. / 3., 1e-15);
+}
+
+TEST(BuildC3t3, SphereInGridRestUnlabelled)
+{
+  const Soup soup = sphere_grid(0);
+  ASSERT_EQ(soup.tetrahedra.size(), 384u);
+  const std::size_t inside = count_label(soup, 1);
+  ASSERT_GT(inside, 0u);
+  ASSERT_LT(inside, soup.tetrahedra.size());
+  C3t3 c3t3;
+  expect_valid_build(soup, c3t3, inside);
+  for(auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f)
+    EXPECT_EQ(c3t3.surface_patch_index(*f), std::make_pair(0, 1));
+  expect_vertex_dimensions(c3t3);
+  EXPECT_NEAR(CGAL::BCC_mesh_3::volume(c3t3, 1), CGAL::BCC_mesh_3::volume(soup, 1), 1e-12);
+  EXPECT_NEAR(CGAL::BCC_mesh_3::volume(soup, 1), double(inside) / 6., 1e-12);
+}
+
+TEST(BuildC3t3, SphereInGridRestOutside)
+{
+  const Soup soup = sphere_grid(2);
+  const std::size_t inside = count_label(soup, 1);
+  C3t3 c3t3;
+  expect_valid_build(soup, c3t3, soup.tetrahedra.size());
+  std::size_t interface = 0, hull = 0;
+  for(auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f)
+  {
+    const std::pair<int, int> p = c3t3.surface_patch_index(*f);
+    interface += (p == std::make_pair(1, 2));
+    hull += (p == std::make_pair(0, 2));
+  }
+  EXPECT_EQ(hull, 6u * 4u * 4u * 2u);
+  EXPECT_EQ(interface + hull, c3t3.number_of_facets_in_complex());
+  EXPECT_EQ(interface, count_label_boundary_triangles(sphere_grid(0)));
+  expect_vertex_dimensions(c3t3);
+  EXPECT_EQ(std::size_t(std::distance(c3t3.cells_in_complex_begin(1), c3t3.cells_in_complex_end())), inside);
+  EXPECT_NEAR(CGAL::BCC_mesh_3::volume(c3t3, 1) + CGAL::BCC_mesh_3::volume(c3t3, 2), 64., 1e-12);
+}
+
+TEST(BuildC3t3, IntegralSurfacePatchIndices)
+{
+  const Soup soup = sphere_grid(2);
+  C3t3_int_patches c3t3;
+  expect_valid_build(soup, c3t3, soup.tetrahedra.size());
+  std::size_t ones = 0, twos = 0;
+  for(auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f)
+  {
+    const int p = c3t3.surface_patch_index(*f);
+    ones += (p == 1);
+    twos += (p == 2);
+  }
+  EXPECT_EQ(twos, 6u * 4u * 4u * 2u);
+  EXPECT_EQ(ones, count_label_boundary_triangles(sphere_grid(0)));
+  EXPECT_EQ(ones + twos, c3t3.number_of_facets_in_complex());
+}
+
+TEST(BuildC3t3, IntegralPatchIndicesRejectOtherLabels)
+{
+  Soup soup = sphere_grid(2);
+  soup.subdomain_indices[0] = 3;
+  C3t3_int_patches c3t3;
+  EXPECT_FALSE(build_c3t3(soup, c3t3));
+  EXPECT_EQ(c3t3.triangulation().number_of_vertices(), 0u);
+  C3t3 pair_c3t3; // std::pair patches accept any label
+  EXPECT_TRUE(build_c3t3(soup, pair_c3t3));
+}
+
+TEST(BuildC3t3, RebuildIntoUsedComplex)
+{
+  C3t3 c3t3;
+  ASSERT_TRUE(build_c3t3(sphere_grid(2), c3t3));
+  expect_valid_build(five_tet_cube(), c3t3, 1);
+}
+
+TEST(IsValidC3t3, DetectsMissingComplexFacet)
+{
+  const Soup soup = sphere_grid(0);
+  C3t3 c3t3;
+  ASSERT_TRUE(build_c3t3(soup, c3t3));
+  c3t3.remove_from_complex(*c3t3.facets_in_complex_begin());
+  std::string why;
+  EXPECT_FALSE(is_valid_c3t3(c3t3, &why));
+  EXPECT_NE(why.find("not in the complex"), std::string::npos) << why;
+}
+
+// --- negative cases ------------------------------------------------------------------------------
+
+// Each defective soup must be rejected by the validator with the expected reason, and by build_c3t3
+// (which leaves the complex empty) without crashing.
+void expect_invalid(const Soup& soup, const std::string& reason, const bool build_detects = true)
+{
+  std::string why;
+  EXPECT_FALSE(is_valid_tetrahedron_soup(soup, &why));
+  EXPECT_NE(why.find(reason), std::string::npos) << "reason given: " << why;
+  if(build_detects)
+  {
+    C3t3 c3t3;
+    EXPECT_FALSE(build_c3t3(soup, c3t3));
+    EXPECT_EQ(c3t3.triangulation().number_of_vertices(), 0u);
+    EXPECT_EQ(c3t3.number_of_cells_in_complex(), 0u);
+  }
+}
+
+TEST(InvalidSoup, ValidGridIsAccepted)
+{
+  std::string why;
+  EXPECT_TRUE(is_valid_tetrahedron_soup(sphere_grid(2), &why)) << why;
+  EXPECT_TRUE(is_valid_tetrahedron_soup(sphere_grid(0), &why)) << why;
+  EXPECT_TRUE(is_valid_tetrahedron_soup(five_tet_cube(), &why)) << why;
+  EXPECT_TRUE(why.empty());
+}
+
+TEST(InvalidSoup, InvertedTetrahedron)
+{
+  Soup soup = sphere_grid(2);
+  std::swap(soup.tetrahedra[100][0], soup.tetrahedra[100][1]);
+  expect_invalid(soup, "tetrahedron 100 is negatively oriented");
+}
+
+TEST(InvalidSoup, FlatTetrahedron)
+{
+  Soup soup = five_tet_cube();
+  soup.points.emplace_back(0.5, 0.5, 0); // on the bottom face, in the plane of corners 0, 1, 2
+  soup.tetrahedra.push_back({0, 1, 2, soup.points.size() - 1});
+  soup.subdomain_indices.push_back(0);
+  expect_invalid(soup, "is flat");
+}
+
+TEST(InvalidSoup, DuplicatedTetrahedron)
+{
+  Soup soup = sphere_grid(2);
+  soup.tetrahedra.push_back(soup.tetrahedra[57]);
+  soup.subdomain_indices.push_back(soup.subdomain_indices[57]);
+  expect_invalid(soup, "has the same vertices as another tetrahedron");
+}
+
+TEST(InvalidSoup, DuplicatedTetrahedronWithOtherVertexOrder)
+{
+  Soup soup = sphere_grid(2);
+  std::array<std::size_t, 4> T = soup.tetrahedra[200];
+  soup.tetrahedra.push_back({T[1], T[0], T[3], T[2]}); // an even permutation: still positive
+  soup.subdomain_indices.push_back(2);
+  expect_invalid(soup, "has the same vertices as another tetrahedron");
+}
+
+TEST(InvalidSoup, TriangleSharedByThreeTetrahedra)
+{
+  Soup soup = five_tet_cube();
+  // an inner face of the central tetrahedron, shared with a corner tetrahedron; a third tetrahedron
+  // on it, with its apex at the center of the cube
+  const std::array<std::size_t, 4> C = soup.tetrahedra[0];
+  soup.points.emplace_back(0.5, 0.5, 0.5);
+  std::array<std::size_t, 4> T = {C[1], C[2], C[3], soup.points.size() - 1};
+  if(CGAL::orientation(soup.points[T[0]], soup.points[T[1]], soup.points[T[2]], soup.points[T[3]]) != CGAL::POSITIVE)
+    std::swap(T[0], T[1]);
+  soup.tetrahedra.push_back(T);
+  soup.subdomain_indices.push_back(0);
+  expect_invalid(soup, "is shared by three or more tetrahedra");
+}
+
+TEST(InvalidSoup, OverlappingTetrahedraOnOneSide)
+{
+  Soup soup = corner_tetrahedron();
+  // a second tetrahedron on the same side of the face (1,2,3) as the first one
+  soup.points.emplace_back(0.1, 0.1, 0.1);
+  std::array<std::size_t, 4> T = {1, 2, 3, 4};
+  if(CGAL::orientation(soup.points[1], soup.points[2], soup.points[3], soup.points[4]) != CGAL::POSITIVE)
+    T = {2, 1, 3, 4};
+  soup.tetrahedra.push_back(T);
+  soup.subdomain_indices.push_back(0);
+  expect_invalid(soup, "same side of a triangle");
+}
+
+TEST(InvalidSoup, IndexOutOfRange)
+{
+  Soup soup = sphere_grid(2);
+  soup.tetrahedra[5][3] = soup.points.size();
+  expect_invalid(soup, "tetrahedron 5 has vertex index 125 >= 125 points");
+}
+
+TEST(InvalidSoup, RepeatedIndex)
+{
+  Soup soup = sphere_grid(2);
+  soup.tetrahedra[7][2] = soup.tetrahedra[7][0];
+  expect_invalid(soup, "tetrahedron 7 repeats vertex");
+}
+
+TEST(InvalidSoup, LabelOutOfRange)
+{
+  Soup soup = sphere_grid(2);
+  soup.subdomain_indices[9] = 5;
+  expect_invalid(soup, "tetrahedron 9 has subdomain index 5", false); // build_c3t3 accepts pair labels
+}
+
+TEST(InvalidSoup, HoleInTheFill)
+{
+  Soup soup = sphere_grid(2);
+  // a tetrahedron of the cube (1,1,1), inside the grid
+  const std::size_t t = 6 * (1 + 4 * (1 + 4 * 1)) + 3;
+  soup.tetrahedra.erase(soup.tetrahedra.begin() + t);
+  soup.subdomain_indices.erase(soup.subdomain_indices.begin() + t);
+  expect_invalid(soup, "total volume");
+}
+
+TEST(InvalidSoup, MissingLabelsOrTetrahedra)
+{
+  Soup soup = sphere_grid(2);
+  soup.subdomain_indices.pop_back();
+  expect_invalid(soup, "subdomain indices for");
+  expect_invalid(Soup(), "no tetrahedra");
+}
+
+TEST(InvalidSoup, OpenLabelBoundaryIsReported)
+{
+  // Not reachable from a valid fill (the boundary of a union of cells is always closed), so the check
+  // is exercised directly: two triangles of one tetrahedron's boundary only.
+  const Soup soup = corner_tetrahedron();
+  std::vector<CGAL::BCC_mesh_3::internal::Face_id> opposite = {1, 0, CGAL::BCC_mesh_3::internal::no_face,
+                                                               CGAL::BCC_mesh_3::internal::no_face};
+  std::string why;
+  EXPECT_FALSE(CGAL::BCC_mesh_3::internal::is_label_boundary_closed(soup.tetrahedra, soup.subdomain_indices,
+                                                                    opposite, 1, &why));
+  EXPECT_NE(why.find("is not closed"), std::string::npos) << why;
+}
+
+// --- quality ---------------------------------------------------------------------------------------
+
+TEST(Quality, CornerTetrahedron)
+{
+  const Soup soup = corner_tetrahedron();
+  const double acute = std::acos(1. / std::sqrt(3.)) * 180. / 3.14159265358979323846; // 54.7356...
+  EXPECT_NEAR(acute, 54.7356103172, 1e-9);
+
+  const CGAL::BCC_mesh_3::Quality_statistics q = CGAL::BCC_mesh_3::quality_statistics(soup);
+  const CGAL::BCC_mesh_3::Dihedral_statistics& d = q.dihedral_angles;
+  EXPECT_EQ(d.count, 1u);
+  EXPECT_NEAR(d.min, acute, 1e-9);
+  EXPECT_NEAR(d.max, 90., 1e-9);
+  EXPECT_NEAR(d.mean, (3 * acute + 3 * 90.) / 6., 1e-9);
+  EXPECT_EQ(d.histogram[54], 3u);
+  EXPECT_EQ(d.histogram[89] + d.histogram[90], 3u);
+  std::size_t total = 0;
+  for(std::size_t h : d.histogram)
+    total += h;
+  EXPECT_EQ(total, 6u);
+
+  // every vertex is on the boundary (all four faces are on the hull)
+  EXPECT_EQ(q.boundary_dihedral_angles.count, 1u);
+  EXPECT_NEAR(q.boundary_dihedral_angles.min, acute, 1e-9);
+
+  // three right isosceles triangles and one equilateral one
+  EXPECT_EQ(q.boundary_triangle_angles.count, 4u);
+  EXPECT_NEAR(q.boundary_triangle_angles.min, 45., 1e-9);
+  EXPECT_NEAR(q.boundary_triangle_angles.max, 90., 1e-9);
+  EXPECT_NEAR(q.boundary_triangle_angles.mean, 60., 1e-9);
+  EXPECT_EQ(q.boundary_triangle_angles.histogram[44] + q.boundary_triangle_angles.histogram[45], 6u);
+  EXPECT_EQ(q.boundary_triangle_angles.histogram[59] + q.boundary_triangle_angles.histogram[60], 3u);
+
+  EXPECT_EQ(q.radius_ratios.count, 1u);
+  EXPECT_NEAR(q.radius_ratios.min, std::sqrt(3.) - 1., 1e-12);
+  EXPECT_NEAR(q.radius_ratios.mean, std::sqrt(3.) - 1., 1e-12);
+  EXPECT_NEAR(CGAL::BCC_mesh_3::volume(soup, 1), 1. / 6., 1e-15);
+  EXPECT_EQ(CGAL::BCC_mesh_3::volume(soup, 0), 0.);
+
+  const CGAL::BCC_mesh_3::Dihedral_statistics d2 = CGAL::BCC_mesh_3::dihedral_statistics(soup);
+  EXPECT_EQ(d2.count, 1u);
+  EXPECT_EQ(d2.min, d.min);
+  EXPECT_EQ(d2.histogram, d.histogram);
+}
+
+TEST(Quality, RegularTetrahedronRadiusRatio)
+{
+  Soup soup;
+  soup.points = {Point(1, 1, 1), Point(1, -1, -1), Point(-1, 1, -1), Point(-1, -1, 1)};
+  std::array<std::size_t, 4> T = {0, 1, 2, 3};
+  if(CGAL::orientation(soup.points[0], soup.points[1], soup.points[2], soup.points[3]) != CGAL::POSITIVE)
+    T = {1, 0, 2, 3};
+  soup.tetrahedra = {T};
+  soup.subdomain_indices = {2};
+  const CGAL::BCC_mesh_3::Quality_statistics q = CGAL::BCC_mesh_3::quality_statistics(soup);
+  EXPECT_NEAR(q.radius_ratios.min, 1., 1e-12);
+  EXPECT_NEAR(q.dihedral_angles.min, std::acos(1. / 3.) * 180. / 3.14159265358979323846, 1e-9); // 70.5288
+  EXPECT_NEAR(q.dihedral_angles.max, q.dihedral_angles.min, 1e-9);
+  EXPECT_NEAR(q.boundary_triangle_angles.min, 60., 1e-9);
+  EXPECT_NEAR(CGAL::BCC_mesh_3::volume(soup, 2), 8. / 3., 1e-12);
+}
+
+TEST(Quality, SoupAndC3t3Agree)
+{
+  const Soup soup = sphere_grid(0);
+  C3t3 c3t3;
+  ASSERT_TRUE(build_c3t3(soup, c3t3));
+  const CGAL::BCC_mesh_3::Quality_statistics a = CGAL::BCC_mesh_3::quality_statistics(soup);
+  const CGAL::BCC_mesh_3::Quality_statistics b = CGAL::BCC_mesh_3::quality_statistics(c3t3);
+  EXPECT_EQ(a.dihedral_angles.count, count_label(soup, 1));
+  EXPECT_EQ(b.dihedral_angles.count, a.dihedral_angles.count);
+  EXPECT_EQ(b.dihedral_angles.histogram, a.dihedral_angles.histogram);
+  EXPECT_NEAR(b.dihedral_angles.mean, a.dihedral_angles.mean, 1e-9);
+  // Kuhn tetrahedra: dihedral angles 45, 60 and 90 degrees only
+  EXPECT_NEAR(a.dihedral_angles.min, 45., 1e-9);
+  EXPECT_NEAR(a.dihedral_angles.max, 90., 1e-9);
+  EXPECT_EQ(b.boundary_dihedral_angles.count, a.boundary_dihedral_angles.count);
+  EXPECT_GT(a.boundary_dihedral_angles.count, 0u);
+  EXPECT_LE(a.boundary_dihedral_angles.count, a.dihedral_angles.count);
+  EXPECT_EQ(a.boundary_triangle_angles.count, count_label_boundary_triangles(soup));
+  EXPECT_EQ(b.boundary_triangle_angles.count, a.boundary_triangle_angles.count);
+  EXPECT_EQ(b.boundary_triangle_angles.histogram, a.boundary_triangle_angles.histogram);
+  EXPECT_NEAR(b.radius_ratios.min, a.radius_ratios.min, 1e-12);
+  EXPECT_NEAR(b.radius_ratios.mean, a.radius_ratios.mean, 1e-12);
+  EXPECT_EQ(CGAL::BCC_mesh_3::dihedral_statistics(c3t3).histogram, a.dihedral_angles.histogram);
+}
+
+// A box [1,3]^2 x [1, 3 + dz] as a triangle mesh
+CGAL::Surface_mesh<Point> box_mesh(const double dz)
+{
+  CGAL::Surface_mesh<Point> m;
+  std::vector<CGAL::Surface_mesh<Point>::Vertex_index> v;
+  for(int c = 0; c < 8; ++c)
+    v.push_back(m.add_vertex(Point(1 + 2 * (c & 1), 1 + 2 * ((c >> 1) & 1), 1 + (2 + dz) * ((c >> 2) & 1))));
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for(const auto& q : quads)
+  {
+    m.add_face(v[q[0]], v[q[1]], v[q[2]]);
+    m.add_face(v[q[0]], v[q[2]], v[q[3]]);
+  }
+  return m;
+}
+
+TEST(Quality, HausdorffDistances)
+{
+  // the 2x2x2 block of cubes in the middle of a 4x4x4 grid: its surface is the box [1,3]^3
+  const Soup soup = kuhn_grid(4, [](double x, double y, double z) {
+    return (x > 1 && x < 3 && y > 1 && y < 3 && z > 1 && z < 3) ? 1 : 0;
+  });
+  const CGAL::Surface_mesh<Point> same = box_mesh(0), taller = box_mesh(0.2);
+  ASSERT_TRUE(CGAL::is_closed(same));
+
+  const CGAL::BCC_mesh_3::Hausdorff_distances h0 = CGAL::BCC_mesh_3::hausdorff_distances(soup, same, 20000, 1);
+  EXPECT_NEAR(h0.input_bbox_diagonal, std::sqrt(12.), 1e-12);
+  EXPECT_LT(h0.symmetric_max(), 1e-12);
+  EXPECT_LT(h0.mesh_to_input_mean, 1e-12);
+  EXPECT_EQ(h0.mesh_samples, 20000u + 26u); // 26 lattice nodes on the surface of the block
+  EXPECT_EQ(h0.input_samples, 20000u + 8u);
+
+  // the top of the input is 0.2 higher: both maxima are 0.2, reached on the top faces
+  const double diagonal = std::sqrt(4. + 4. + 2.2 * 2.2);
+  const CGAL::BCC_mesh_3::Hausdorff_distances h = CGAL::BCC_mesh_3::hausdorff_distances(soup, taller, 20000, 1);
+  EXPECT_NEAR(h.input_bbox_diagonal, diagonal, 1e-12);
+  EXPECT_NEAR(h.mesh_to_input_max, 0.2 / diagonal, 1e-9);
+  EXPECT_NEAR(h.input_to_mesh_max, 0.2 / diagonal, 1e-9);
+  // mesh -> input: only the top face (1/6 of the area) is away, by at most 0.2
+  EXPECT_GT(h.mesh_to_input_mean, 0.);
+  EXPECT_LT(h.mesh_to_input_mean, 0.2 / diagonal / 6. * 1.1);
+  EXPECT_GT(h.input_to_mesh_mean, 0.);
+
+  C3t3 c3t3;
+  ASSERT_TRUE(build_c3t3(soup, c3t3));
+  const CGAL::BCC_mesh_3::Hausdorff_distances hc = CGAL::BCC_mesh_3::hausdorff_distances(c3t3, taller, 20000, 1);
+  EXPECT_NEAR(hc.mesh_to_input_max, 0.2 / diagonal, 1e-9);
+  EXPECT_NEAR(hc.input_to_mesh_max, 0.2 / diagonal, 1e-9);
+  EXPECT_EQ(hc.mesh_samples, h.mesh_samples);
+}
+
+} // namespace
