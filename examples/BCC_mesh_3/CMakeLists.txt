@@ -51,6 +51,7 @@ endfunction()
 
 # One line per program.
 bcc_mesh_3_add_example(bcc_mesh_3)                                            # the command-line tool
+bcc_mesh_3_add_example(bcc_mesh_3_example)                                    # the first example: mesh, write Medit
 bcc_mesh_3_add_example(bcc_mesh_3_make_default_surface make_default_surface.cpp) # writes data/bcc_default_surface.off
 
 # The committed default surface must be exactly what its generator writes (same source, same platform).

@@ -85,6 +85,18 @@ if(_bcc_comparison_sources)
   bcc_mesh_3_add_gtest(test_bcc_mesh_3_comparison comparison ${_bcc_comparison_sources})
 endif()
 
+# The command-line tool: a shell test (cli/test_cli.sh <tool> <scratch dir>). The tool is a target of
+# examples/BCC_mesh_3, which the top-level CMakeLists.txt adds before this folder; configured alone, this folder has
+# no such target and skips the test.
+if(TARGET bcc_mesh_3)
+  add_test(NAME bcc_mesh_3_cli
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh" "$<TARGET_FILE:bcc_mesh_3>"
+                   "${CMAKE_CURRENT_BINARY_DIR}/cli")
+  set_tests_properties(bcc_mesh_3_cli PROPERTIES LABELS cli TIMEOUT 300)
+else()
+  message(STATUS "NOTICE: no target bcc_mesh_3 in this build; test bcc_mesh_3_cli will not be run.")
+endif()
+
 # scripts/test.sh reads this list ("<target> <label>" per line): no test executable configured is fine, an
 # executable whose label matches no test is not.
 get_property(_bcc_test_executables GLOBAL PROPERTY BCC_MESH_3_TEST_EXECUTABLES)

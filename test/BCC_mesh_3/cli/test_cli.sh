@@ -1,0 +1,189 @@
+#!/usr/bin/env bash
+# Tests of the command-line tool bcc_mesh_3 (examples/BCC_mesh_3/bcc_mesh_3.cpp), as users script against it:
+# - a run on the default input writes the .mesh and the JSON report with the documented keys, and .vtu works;
+# - every rejected input or option exits non-zero (1 input, 2 usage) with one error line naming the file (plus the
+#   usage line for usage errors), and leaves no output file and no temporary behind.
+#
+#   bash test_cli.sh <path to bcc_mesh_3> <scratch dir>
+#
+# Works in a fresh folder under the scratch dir, removed when every check passes (kept for inspection otherwise).
+# Uses python3 to parse the report when it is installed, and greps the keys otherwise.
+set -uo pipefail
+
+if (($# != 2)); then
+  echo "usage: test_cli.sh <path to bcc_mesh_3> <scratch dir>" >&2
+  exit 2
+fi
+cli="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"
+mkdir -p "$2"
+work="$(mktemp -d "$2/run.XXXXXX")"
+cd "${work}" || exit 1
+
+failures=0
+fail() {
+  echo "FAIL: $*"
+  failures=$((failures + 1))
+}
+
+# ------------------------------------------------------------------------------------------------ success
+
+report_keys=(vertices tets min_dihedral_deg max_dihedral_deg timings_s certified_min_dihedral_deg input lambda
+             max_depth domain lattice_nodes lattice_tets cut_edges snapped_nodes steiner_points)
+
+check_report() {
+  local json=$1 mesh=$2
+  if command -v python3 >/dev/null 2>&1; then
+    python3 -m json.tool "${json}" >/dev/null || { fail "${json} is not valid JSON"; return; }
+    python3 - "${json}" "${mesh}" "${report_keys[@]}" <<'EOF' || fail "${json}: content check failed"
+import json, re, sys
+report, mesh, keys = json.load(open(sys.argv[1])), sys.argv[2], sys.argv[3:]
+missing = [k for k in keys if k not in report]
+assert not missing, "missing keys: %s" % missing
+assert isinstance(report["timings_s"], dict) and report["timings_s"], "timings_s is not a non-empty object"
+assert report["max_depth"] == 4 and report["domain"] == "inside", "settings not reported as given"
+assert report["tets"] > 0 and report["vertices"] > 0, "empty result"
+assert 0 < report["min_dihedral_deg"] <= report["max_dihedral_deg"] < 180, "dihedral angles out of range"
+# The .mesh file holds exactly the tetrahedra the report counts.
+text = open(mesh).read()
+count = int(re.search(r"^Tetrahedra\s+(\d+)", text, re.M).group(1))
+assert count == report["tets"], "report says %d tets, %s has %d" % (report["tets"], mesh, count)
+EOF
+  else
+    echo "NOTE: python3 not found; only grepping the report keys"
+    local key
+    for key in "${report_keys[@]}"; do
+      grep -q "\"${key}\":" "${json}" || fail "${json} lacks the key ${key}"
+    done
+  fi
+}
+
+# no leftover temporaries (.<name>.<random>.tmp) in the current folder
+check_no_temporaries() {
+  local left
+  left="$(find . -maxdepth 2 -name '*.tmp' | head -1)"
+  [[ -z "${left}" ]] || fail "$1: temporary ${left} left behind"
+}
+
+"${cli}" --max-depth 4 -o x.mesh --report r.json >stdout.txt 2>stderr.txt
+rc=$?
+[[ ${rc} -eq 0 ]] || fail "default input at depth 4: exit ${rc}: $(cat stderr.txt)"
+[[ -s x.mesh ]] || fail "default input: x.mesh missing or empty"
+[[ -s r.json ]] || fail "default input: r.json missing or empty"
+[[ ! -s stderr.txt ]] || fail "default input: unexpected stderr: $(cat stderr.txt)"
+grep -q "bcc_default_surface.off" stdout.txt || fail "default input: summary does not name the input"
+grep -q "dihedral angles" stdout.txt || fail "default input: summary lacks the dihedral angles"
+[[ -s r.json && -s x.mesh ]] && check_report r.json x.mesh
+check_no_temporaries "default input"
+
+"${cli}" --max-depth 4 -o x.vtu --quiet >stdout.txt 2>stderr.txt
+rc=$?
+[[ ${rc} -eq 0 ]] || fail ".vtu output: exit ${rc}: $(cat stderr.txt)"
+head -c 200 x.vtu 2>/dev/null | grep -q "<VTKFile" || fail ".vtu output: x.vtu missing or not a VTK file"
+[[ ! -s stdout.txt ]] || fail "--quiet: stdout not empty"
+check_no_temporaries ".vtu output"
+
+# ------------------------------------------------------------------------------------------------ failures
+
+# expect_failure <description> <exit code> <name the message must contain> <arguments...>
+# Runs the tool with -o out/o.mesh --report out/r.json followed by the arguments (so that later flags override),
+# and checks the exit code, the error line(s) and that out/ stays empty.
+expect_failure() {
+  local what=$1 code=$2 name=$3 before=${failures}
+  shift 3
+  rm -rf out && mkdir out
+  "${cli}" -o out/o.mesh --report out/r.json "$@" >stdout.txt 2>stderr.txt
+  local rc=$? lines
+  lines="$(wc -l <stderr.txt)"
+  [[ ${rc} -eq ${code} ]] || fail "${what}: exit ${rc}, expected ${code}"
+  head -1 stderr.txt | grep -q "^bcc_mesh_3: error: .*${name}" ||
+    fail "${what}: first stderr line does not name ${name}: $(head -1 stderr.txt)"
+  if ((code == 2)); then
+    [[ ${lines} -eq 2 ]] && sed -n 2p stderr.txt | grep -q "^usage: bcc_mesh_3" ||
+      fail "${what}: expected the error line and the usage line, got ${lines} lines"
+  else
+    [[ ${lines} -eq 1 ]] || fail "${what}: expected one stderr line, got ${lines}"
+  fi
+  [[ -z "$(ls -A out)" ]] || fail "${what}: left in out/: $(ls -A out | tr '\n' ' ')"
+  ((failures > before)) || echo "ok (exit ${rc}): ${what}: $(head -1 stderr.txt)"
+}
+
+tet_vertices='0 0 0\n1 0 0\n0 1 0\n0 0 1\n'
+printf "OFF\n4 0 0\n${tet_vertices}" >no_polygons.off
+printf "OFF\n4 3 0\n${tet_vertices}3 0 2 1\n3 0 1 3\n3 0 3 2\n" >open.off
+printf 'OFF\n4 4 0\n0 0 0\n0 0 0\n0 0 0\n0 0 0\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' >flat.off
+printf 'this is not an OFF file\n' >garbage.off
+printf 'solid\n' >garbage.stl
+mkdir -p a_directory.off
+: >unknown.xyz
+# CGAL's OFF and OBJ readers reject out-of-range indices and "nan"/"inf" text themselves; its PLY reader passes such
+# indices through and binary formats carry any float, so these inputs reach the tool's own checks.
+printf "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n\
+element face 4\nproperty list uchar int vertex_indices\nend_header\n${tet_vertices}3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 77\n" \
+  >bad_index.ply
+# binary STL: 80-byte header, 4 triangles (normal, 3 vertices as float32, 2-byte attribute); the first vertex of
+# each triangle has z = NaN (0x7fc00000).
+{
+  head -c 80 /dev/zero
+  printf '\x04\x00\x00\x00'
+  for _ in 1 2 3 4; do
+    head -c 12 /dev/zero
+    printf '\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\xc0\x7f'
+    printf '\x00\x00\x80\x3f\x00\x00\x00\x00\x00\x00\x00\x00'
+    printf '\x00\x00\x00\x00\x00\x00\x80\x3f\x00\x00\x00\x00'
+    printf '\x00\x00'
+  done
+} >nan.stl
+# binary PLY of the tetrahedron with z = +infinity (0x7f800000) at its last vertex
+{
+  printf 'ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\n'
+  printf 'property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n'
+  printf '\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00'
+  printf '\x00\x00\x80\x3f\x00\x00\x00\x00\x00\x00\x00\x00'
+  printf '\x00\x00\x00\x00\x00\x00\x80\x3f\x00\x00\x00\x00'
+  printf '\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x80\x7f'
+  printf '\x03\x00\x00\x00\x00\x02\x00\x00\x00\x01\x00\x00\x00'
+  printf '\x03\x00\x00\x00\x00\x01\x00\x00\x00\x03\x00\x00\x00'
+  printf '\x03\x00\x00\x00\x00\x03\x00\x00\x00\x02\x00\x00\x00'
+  printf '\x03\x01\x00\x00\x00\x02\x00\x00\x00\x03\x00\x00\x00'
+} >infinite.ply
+
+expect_failure "missing file" 1 missing.off missing.off
+expect_failure "directory" 1 a_directory.off a_directory.off
+expect_failure "unknown input extension" 1 unknown.xyz unknown.xyz
+expect_failure "unparsable OFF" 1 garbage.off garbage.off
+expect_failure "unparsable STL" 1 garbage.stl garbage.stl
+expect_failure "no polygons" 1 no_polygons.off no_polygons.off
+expect_failure "NaN coordinate" 1 nan.stl nan.stl
+expect_failure "infinite coordinate" 1 infinite.ply infinite.ply
+expect_failure "index out of range" 1 bad_index.ply bad_index.ply
+expect_failure "open surface" 1 open.off open.off
+expect_failure "no valid faces" 1 flat.off flat.off
+expect_failure "non-numeric lambda" 2 open.off open.off --lambda abc
+expect_failure "lambda 0.5" 2 open.off open.off --lambda 0.5
+expect_failure "lambda 0" 2 bcc_default_surface.off --lambda 0
+expect_failure "non-numeric depth" 2 open.off --max-depth four open.off
+expect_failure "depth 11" 2 open.off open.off --max-depth 11
+expect_failure "depth 1" 2 open.off open.off --max-depth 1
+expect_failure "fractional depth" 2 open.off open.off --max-depth 4.5
+expect_failure "unknown domain" 2 open.off open.off --domain sideways
+expect_failure "unknown flag" 2 open.off open.off --frobnicate
+expect_failure "missing flag value" 2 open.off open.off --lambda
+expect_failure "two inputs" 2 open.off open.off flat.off
+expect_failure "unknown output extension" 2 out/o.xyz --max-depth 2 -o out/o.xyz
+expect_failure "output folder missing" 1 nowhere/o.mesh --max-depth 2 -o nowhere/o.mesh
+expect_failure "report folder missing" 1 nowhere/r.json --max-depth 2 --report nowhere/r.json
+mkdir -p out_is_a_directory.mesh
+expect_failure "output is a directory" 1 out_is_a_directory.mesh --max-depth 2 -o out_is_a_directory.mesh
+
+# A failed run leaves an older file at the output path as it was.
+echo old >old.mesh
+"${cli}" open.off -o old.mesh >/dev/null 2>&1
+[[ "$(cat old.mesh)" == old ]] || fail "a failed run changed an existing output file"
+check_no_temporaries "failures"
+
+if ((failures > 0)); then
+  echo "test_cli.sh: ${failures} check(s) failed; files kept in ${work}"
+  exit 1
+fi
+cd / && rm -rf "${work}"
+echo "test_cli.sh: all checks passed"
