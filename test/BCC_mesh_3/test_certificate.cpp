@@ -1,0 +1,318 @@
+// Tests of the angle certificate (internal/angle_certificate.h) and of the certified bounds the mesher
+// reports (internal/certified_bounds.h), against the stored full run
+// doc/BCC_mesh_3/certificate/bcc_angle_bound_lambda_0.2.json (25 samples per cut edge):
+//   (a) a 7-sample run (its grid is a subset of the 25-sample grid) has the same cases and, case by
+//       case, minima at least the stored ones;
+//   (b) the paper's reading at lambda = 0.2 gives the paper's 5.717 degrees;
+//   (c) the 7-sample minima are at least the stored certified bounds;
+//   (d) certified_min_dihedral_deg() is positive at lambda = 0.2, never above what the stored run
+//       proves, and non-decreasing in lambda.
+
+#include <CGAL/BCC_mesh_3/internal/angle_certificate.h>
+#include <CGAL/BCC_mesh_3/internal/certified_bounds.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace {
+
+namespace C = CGAL::BCC_mesh_3::internal::certificate;
+namespace I = CGAL::BCC_mesh_3::internal;
+using CGAL::BCC_mesh_3::Domain;
+
+// ---- the stored certificate (tiny ad-hoc reader, no JSON library) ------------------------------
+
+struct Stored_case
+{
+  std::string tet_class, signs;
+  double min_inside = -1, min_both = -1;
+  double certified_inside = -1, certified_both = -1;
+  bool has_certified = false;
+};
+
+struct Stored_run
+{
+  double lambda = -1;
+  int samples = -1;
+  double min_inside = -1, min_both = -1;
+  bool has_certified = false;
+  double certified_inside = -1, certified_both = -1;
+  std::vector<Stored_case> cases;
+};
+
+// The stored run; the environment variable BCC_CERTIFICATE_JSON may point to another file (to check a
+// fresh `bcc_angle_bound --certify --json` output before it replaces the stored one).
+std::string certificate_path()
+{
+  const char* env = std::getenv("BCC_CERTIFICATE_JSON");
+  if(env != nullptr && *env != '\0')
+    return env;
+  return std::string(BCC_TEST_DATA_DIR) + "/../../../doc/BCC_mesh_3/certificate/bcc_angle_bound_lambda_0.2.json";
+}
+
+bool json_field(const std::string& row, const std::string& key, std::string& value)
+{
+  const std::string pattern = "\"" + key + "\"";
+  std::size_t p = row.find(pattern);
+  if(p == std::string::npos)
+    return false;
+  p = row.find(':', p + pattern.size());
+  if(p == std::string::npos)
+    return false;
+  ++p;
+  while(p < row.size() && std::isspace((unsigned char)row[p]))
+    ++p;
+  if(p < row.size() && row[p] == '"')
+  {
+    const std::size_t q = row.find('"', p + 1);
+    if(q == std::string::npos)
+      return false;
+    value = row.substr(p + 1, q - p - 1);
+    return true;
+  }
+  std::size_t q = p;
+  while(q < row.size() && (std::isdigit((unsigned char)row[q]) || row[q] == '-' || row[q] == '+' || row[q] == '.' ||
+                           row[q] == 'e' || row[q] == 'E'))
+    ++q;
+  value = row.substr(p, q - p);
+  return q > p;
+}
+
+bool json_number(const std::string& row, const std::string& key, double& x)
+{
+  std::string v;
+  if(!json_field(row, key, v))
+    return false;
+  char* end = nullptr;
+  x = std::strtod(v.c_str(), &end);
+  return end != v.c_str();
+}
+
+bool read_certificate(Stored_run& run, std::string& error)
+{
+  std::ifstream in(certificate_path());
+  if(!in)
+  {
+    error = "cannot open " + certificate_path() + " (the stored certificate run)";
+    return false;
+  }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  std::size_t p = text.find("\"cases\"");
+  if(p == std::string::npos)
+  {
+    error = "no \"cases\" in " + certificate_path();
+    return false;
+  }
+  const std::string header = text.substr(0, p);
+  double samples = -1;
+  if(!json_number(header, "lambda", run.lambda) || !json_number(header, "samples", samples) ||
+     !json_number(header, "min_dihedral_deg", run.min_inside) || !json_number(header, "min_dihedral_deg_both", run.min_both))
+  {
+    error = "the header of " + certificate_path() + " lacks lambda, samples or the minima";
+    return false;
+  }
+  run.samples = int(samples);
+  run.has_certified = json_number(header, "certified_min_dihedral_deg", run.certified_inside) &&
+                      json_number(header, "certified_min_dihedral_deg_both", run.certified_both);
+  p = text.find("\"class\"", p);
+  while(p != std::string::npos)
+  {
+    const std::size_t next = text.find("\"class\"", p + 7);
+    const std::string row = text.substr(p, next == std::string::npos ? std::string::npos : next - p);
+    Stored_case c;
+    if(!json_field(row, "class", c.tet_class) || !json_field(row, "signs", c.signs) ||
+       !json_number(row, "min_dihedral_deg", c.min_inside) || !json_number(row, "min_dihedral_deg_both", c.min_both))
+    {
+      error = "malformed case row: " + row.substr(0, 200);
+      return false;
+    }
+    c.has_certified = json_number(row, "certified_min_dihedral_deg", c.certified_inside) &&
+                      json_number(row, "certified_min_dihedral_deg_both", c.certified_both);
+    run.cases.push_back(c);
+    p = next;
+  }
+  if(run.cases.empty())
+  {
+    error = "no case rows in " + certificate_path();
+    return false;
+  }
+  return true;
+}
+
+std::string key_of(const std::string& tet_class, const std::string& signs) { return tet_class + " " + signs; }
+
+// The 7-sample run, computed once for the tests that need it.
+const C::Report& seven_sample_run()
+{
+  static const C::Report report = [] {
+    C::Settings st;
+    st.lambda = 0.2;
+    st.samples = 7;
+    st.threads = 2;
+    return C::run(st);
+  }();
+  return report;
+}
+
+TEST(BCC_certificate, stored_run_header)
+{
+  Stored_run stored;
+  std::string error;
+  ASSERT_TRUE(read_certificate(stored, error)) << error;
+  EXPECT_EQ(stored.lambda, 0.2);
+  EXPECT_EQ(stored.samples, 25);
+  // 81 patterns of the regular class, the 31 uncut ones of the box-boundary class
+  EXPECT_EQ(stored.cases.size(), 112u);
+  double min_inside = 180, min_both = 180;
+  for(const Stored_case& c : stored.cases)
+  {
+    min_inside = (std::min)(min_inside, c.min_inside);
+    min_both = (std::min)(min_both, c.min_both);
+    EXPECT_LE(c.min_both, c.min_inside + 1e-6) << key_of(c.tet_class, c.signs);
+    if(c.has_certified)
+    {
+      EXPECT_LE(c.certified_inside, c.min_inside + 1e-6) << key_of(c.tet_class, c.signs);
+      EXPECT_LE(c.certified_both, c.min_both + 1e-6) << key_of(c.tet_class, c.signs);
+      EXPECT_GT(c.certified_both, 0.) << key_of(c.tet_class, c.signs);
+    }
+  }
+  EXPECT_NEAR(stored.min_inside, min_inside, 1e-6);
+  EXPECT_NEAR(stored.min_both, min_both, 1e-6);
+}
+
+// (a) same cases, and the subset grid cannot find smaller minima.
+TEST(BCC_certificate, seven_samples_agree_with_the_stored_run)
+{
+  Stored_run stored;
+  std::string error;
+  ASSERT_TRUE(read_certificate(stored, error)) << error;
+  const C::Report& small = seven_sample_run();
+
+  std::map<std::string, const Stored_case*> by_key;
+  for(const Stored_case& c : stored.cases)
+    EXPECT_TRUE(by_key.emplace(key_of(c.tet_class, c.signs), &c).second) << "duplicate " << key_of(c.tet_class, c.signs);
+  std::set<std::string> small_keys;
+  for(const C::Case_result& r : small.cases)
+  {
+    const std::string key = key_of(r.tet_class, C::pattern_string(r.signs));
+    EXPECT_TRUE(small_keys.insert(key).second) << "duplicate " << key;
+    const auto it = by_key.find(key);
+    if(it == by_key.end())
+    {
+      ADD_FAILURE() << "case " << key << " of the 7-sample run is not in the stored run";
+      continue;
+    }
+    EXPECT_GE(r.min_inside, it->second->min_inside - 1e-6) << key;
+    EXPECT_GE(r.min_both, it->second->min_both - 1e-6) << key;
+  }
+  for(const auto& kv : by_key)
+    EXPECT_TRUE(small_keys.count(kv.first)) << "case " << kv.first << " of the stored run is not in the 7-sample run";
+  EXPECT_EQ(small.cases.size(), stored.cases.size());
+  EXPECT_GE(small.min_inside, stored.min_inside - 1e-6);
+  EXPECT_GE(small.min_both, stored.min_both - 1e-6);
+  std::cout << "7 samples: min dihedral inside " << small.min_inside << ", both " << small.min_both
+            << "; stored (25 samples): " << stored.min_inside << ", " << stored.min_both << "\n";
+}
+
+// (b) the paper's Fig. 12: 5.717038 degrees with n_s = 200 and lambda = 0.2.
+TEST(BCC_certificate, paper_reading_gives_5_717_degrees)
+{
+  C::Settings st;
+  st.lambda = 0.2;
+  st.samples = 25;
+  st.threads = 2;
+  st.paper = true;
+  const C::Report r = C::run(st);
+  std::cout << "paper's reading, 25 samples: min dihedral " << r.min_inside << "\n";
+  EXPECT_NEAR(r.min_inside, 5.717, 0.005);
+  for(const C::Case_result& c : r.cases)
+    EXPECT_LE(c.cut_edges, 3) << C::pattern_string(c.signs);
+}
+
+// (c) sampling never goes below what was proved.
+TEST(BCC_certificate, seven_samples_are_above_the_certified_bounds)
+{
+  Stored_run stored;
+  std::string error;
+  ASSERT_TRUE(read_certificate(stored, error)) << error;
+  // The stored run must be a certified one (`bcc_angle_bound --certify --json`): the mesher's
+  // reported bound (certified_bounds.h) rests on it.
+  ASSERT_TRUE(stored.has_certified) << certificate_path() << " has no certified_min_dihedral_deg";
+  std::map<std::string, const Stored_case*> by_key;
+  for(const Stored_case& c : stored.cases)
+    by_key[key_of(c.tet_class, c.signs)] = &c;
+  std::size_t checked = 0;
+  for(const C::Case_result& r : seven_sample_run().cases)
+  {
+    const std::string key = key_of(r.tet_class, C::pattern_string(r.signs));
+    const auto it = by_key.find(key);
+    ASSERT_TRUE(it != by_key.end()) << key;
+    ASSERT_TRUE(it->second->has_certified) << "case " << key << " has no certified bound";
+    EXPECT_GE(r.min_inside, it->second->certified_inside - 1e-6) << key;
+    EXPECT_GE(r.min_both, it->second->certified_both - 1e-6) << key;
+    ++checked;
+  }
+  EXPECT_EQ(checked, stored.cases.size());
+  EXPECT_GE(seven_sample_run().min_inside, stored.certified_inside - 1e-6);
+  EXPECT_GE(seven_sample_run().min_both, stored.certified_both - 1e-6);
+}
+
+// (d) the bound the mesher reports.
+TEST(BCC_certificate, certified_bounds_are_positive_and_monotone)
+{
+  I::Mesher_settings s;
+  s.lambda = 0.2;
+  for(Domain d : {Domain::INSIDE, Domain::BOTH, Domain::OUTSIDE})
+  {
+    s.domain = d;
+    EXPECT_GT(I::certified_min_dihedral_deg(s), 0.) << "domain " << int(d);
+  }
+  for(Domain d : {Domain::INSIDE, Domain::BOTH})
+  {
+    s.domain = d;
+    double previous = -1;
+    for(int k = 0; k <= 70; ++k)
+    {
+      s.lambda = 0.1 + 0.005 * k; // 0.1 .. 0.45
+      const double b = I::certified_min_dihedral_deg(s);
+      EXPECT_GE(b, 0.) << "lambda " << s.lambda;
+      EXPECT_GE(b, previous) << "lambda " << s.lambda << " domain " << int(d);
+      previous = b;
+    }
+  }
+  // Both parts include the inside part: their bound cannot be larger.
+  s.lambda = 0.2;
+  s.domain = Domain::INSIDE;
+  const double inside = I::certified_min_dihedral_deg(s);
+  s.domain = Domain::BOTH;
+  const double both = I::certified_min_dihedral_deg(s);
+  EXPECT_LE(both, inside);
+  // The table cannot claim more than the stored run proves (or samples) at lambda = 0.2.
+  Stored_run stored;
+  std::string error;
+  ASSERT_TRUE(read_certificate(stored, error)) << error;
+  EXPECT_LE(inside, stored.min_inside + 1e-6);
+  EXPECT_LE(both, stored.min_both + 1e-6);
+  if(stored.has_certified)
+  {
+    EXPECT_LE(inside, stored.certified_inside + 1e-6);
+    EXPECT_LE(both, stored.certified_both + 1e-6);
+  }
+  std::cout << "certified_min_dihedral_deg at lambda 0.2: inside " << inside << ", both " << both << "\n";
+}
+
+} // namespace
