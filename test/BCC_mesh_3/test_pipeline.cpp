@@ -1,7 +1,7 @@
 // Tests of the whole pipeline (make_tetrahedron_soup, make_bcc_mesh_3):
 //   (a) conforming meshes of the bundled default surface at depths 4 and 5, for every domain;
 //   (b) exactly placed degenerate inputs (faces on lattice planes, vertices on lattice nodes, lattice
-//       edges inside input faces) in the frames L = 14, depth 4 and L = 30, depth 5, where the lattice
+//       edges inside input faces, cut points on input edges and vertices, a cavity) in the frames L = 14, depth 4 and L = 30, depth 5, where the lattice
 //       nodes have integer (corners) and half-integer (centres) coordinates;
 //   (c) cuts exactly at lambda: ties do not snap, a lambda one hair larger snaps them;
 //   (d) the public meshes at depth 6: valid, volume within 1%, angle bound; figures printed;
@@ -137,6 +137,22 @@ Mesh box(const std::array<double, 3>& lo, const std::array<double, 3>& hi, int m
             triangles.push_back({b, c, d});
           }
         }
+    }
+  return mesh_from_triangles(triangles);
+}
+
+// The box [0, L]^3 with the cubic cavity [L/2 - r, L/2 + r]^3 (both boxes' faces split m x m).
+Mesh box_with_cavity(double L, double r, int m)
+{
+  std::vector<std::array<Point, 3> > triangles;
+  for(const Mesh& b : {box({0, 0, 0}, {L, L, L}, m), box({L / 2 - r, L / 2 - r, L / 2 - r}, {L / 2 + r, L / 2 + r, L / 2 + r}, m)})
+    for(auto f : faces(b))
+    {
+      std::array<Point, 3> t;
+      int i = 0;
+      for(auto v : vertices_around_face(halfedge(f, b), b))
+        t[i++] = b.point(v);
+      triangles.push_back(t);
     }
   return mesh_from_triangles(triangles);
 }
@@ -365,6 +381,8 @@ std::vector<Degenerate_case> degenerate_cases()
     {"cube_on_lattice_planes", [](double L) { return box({0, 0, 0}, {L, L, L}, 1); }, true},
     {"cube_faces_split_on_lattice_edges", [](double L) { return box({0, 0, 0}, {L, L, L}, int(L)); }, true},
     {"cube_faces_split_through_cut_points", [](double L) { return box({0, 0, 0}, {L, L, L}, 2 * int(L)); }, true},
+    {"cube_with_cavity_on_lattice_planes", [](double L) { return box_with_cavity(L, 3, 1); }, true},
+    {"cube_with_cavity_on_centre_planes", [](double L) { return box_with_cavity(L, 3.5, 2); }, true},
     {"octahedron_on_lattice_nodes", [](double L) { return octahedron(L); }, false},
     {"hull_of_lattice_nodes", [](double L) { return hull_of_lattice_nodes(L); }, false},
   };
@@ -410,7 +428,7 @@ TEST_P(Degenerate, valid_meshes_with_the_right_volume)
 }
 
 INSTANTIATE_TEST_SUITE_P(BCC_pipeline, Degenerate,
-                         ::testing::Combine(::testing::Values(4, 5), ::testing::Range(0, 5)),
+                         ::testing::Combine(::testing::Values(4, 5), ::testing::Range(0, 7)),
                          [](const ::testing::TestParamInfo<std::tuple<int, int> >& info) {
                            return degenerate_cases()[std::size_t(std::get<1>(info.param))].name + "_depth" +
                                   std::to_string(std::get<0>(info.param));
