@@ -22,7 +22,7 @@ namespace C = CGAL::BCC_mesh_3::internal::certificate;
 static int usage(const char* argv0)
 {
   std::cerr << "usage: " << argv0
-            << " [--lambda L] [--samples N] [--json] [--paper] [--certify] [--threads T]\n";
+            << " [--lambda L] [--samples N] [--json] [--paper] [--certify] [--threads T] [--max-boxes B]\n";
   return 2;
 }
 
@@ -37,14 +37,16 @@ int main(int argc, char** argv)
     if(a == "--lambda" && has_value) settings.lambda = std::atof(argv[++i]);
     else if(a == "--samples" && has_value) settings.samples = std::atoi(argv[++i]);
     else if(a == "--threads" && has_value) settings.threads = std::atoi(argv[++i]);
+    else if(a == "--max-boxes" && has_value) settings.max_boxes_per_case = std::size_t(std::atoll(argv[++i]));
     else if(a == "--json") json = true;
     else if(a == "--paper") settings.paper = true;
     else if(a == "--certify") settings.certify = true;
     else return usage(argv[0]);
   }
-  if(!(settings.lambda > 0 && settings.lambda < 0.5) || settings.samples < 2 || settings.threads < 1)
+  if(!(settings.lambda > 0 && settings.lambda <= 0.5) || settings.samples < 2 || settings.threads < 1 ||
+     settings.max_boxes_per_case < 1)
   {
-    std::cerr << "bcc_angle_bound: --lambda must lie in (0, 0.5), --samples >= 2, --threads >= 1\n";
+    std::cerr << "bcc_angle_bound: --lambda must lie in (0, 0.5], --samples >= 2, --threads >= 1, --max-boxes >= 1\n";
     return 2;
   }
   const C::Report report = C::run(settings);

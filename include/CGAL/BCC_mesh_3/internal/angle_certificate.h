@@ -43,7 +43,7 @@ struct Settings
   bool paper = false;     // the paper's reading: inside parts, at most three cut points
   bool certify = false;   // interval branch and bound
   double tolerance_deg = 0.04; // proved bound may lie this far below the sampled minimum
-  std::size_t max_boxes_per_case = 4000000;
+  std::size_t max_boxes_per_case = 60000; // per case; the bound left is still a proof
 };
 
 // A class of lattice tetrahedra and whether the lattice can cut it.
@@ -74,6 +74,7 @@ struct Case_result
   std::array<double, 6> argmin_inside{}, argmin_both{}; // t per edge (from the inside end), -1 if uncut
   double certified_inside = -1, certified_both = -1;  // proved lower bounds (with --certify)
   std::size_t boxes = 0;
+  std::array<double, 6> worst_box_lo{}, worst_box_hi{}; // the box holding the smallest proved bound
 };
 
 struct Report
@@ -226,42 +227,133 @@ inline void sample_case(const Settings& st, const Tet_class& c, Case_result& r)
 }
 
 // ---- interval branch and bound -------------------------------------------------------------
+//
+// Each quantity is bounded twice over a box of cut parameters and the tighter bound kept: by plain
+// interval arithmetic, and by the mean value form f(centre) + sum_k df/dt_k(box) * [-r_k, r_k],
+// whose overestimation shrinks quadratically with the box. Derivatives come from forward-mode
+// differentiation with interval coefficients (one slot per cut edge).
 
 using I = Interval_nt<false>;
-using IVec = std::array<I, 3>;
+constexpr int max_slots = 4; // at most four cut edges in a lattice tetrahedron
 
-inline IVec isub(const IVec& a, const IVec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline IVec icross(const IVec& a, const IVec& b)
+// An interval value with interval partial derivatives.
+struct D
+{
+  I v;
+  std::array<I, max_slots> g;
+  D() : v(0) { g.fill(I(0)); }
+  explicit D(const I& x) : v(x) { g.fill(I(0)); }
+};
+inline D operator+(const D& a, const D& b) { D r; r.v = a.v + b.v; for(int k = 0; k < max_slots; ++k) r.g[k] = a.g[k] + b.g[k]; return r; }
+inline D operator-(const D& a, const D& b) { D r; r.v = a.v - b.v; for(int k = 0; k < max_slots; ++k) r.g[k] = a.g[k] - b.g[k]; return r; }
+inline D operator*(const D& a, const D& b) { D r; r.v = a.v * b.v; for(int k = 0; k < max_slots; ++k) r.g[k] = a.g[k] * b.v + a.v * b.g[k]; return r; }
+inline D operator*(double s, const D& a) { D r; r.v = s * a.v; for(int k = 0; k < max_slots; ++k) r.g[k] = s * a.g[k]; return r; }
+
+using DVec = std::array<D, 3>;
+inline DVec dsub(const DVec& a, const DVec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+inline DVec dcross(const DVec& a, const DVec& b)
 {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-inline I idot(const IVec& a, const IVec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline D ddot(const DVec& a, const DVec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
+// The box and its centre, as differentiable points.
 struct Bounds { double lo, hi; };
 
-// Bounds on the minimum dihedral angle (degrees) of a tetrahedron with interval corners; the same
-// formula as dihedral_angles_deg (angle between face normals), evaluated in interval arithmetic.
-// acos is monotone; a margin of 1e-12 rad covers libm's rounding of it.
-inline Bounds tet_min_angle_bounds(const IVec& p0, const IVec& p1, const IVec& p2, const IVec& p3)
+struct Box_points
 {
-  const IVec e01 = isub(p1, p0), e02 = isub(p2, p0), e03 = isub(p3, p0), e12 = isub(p2, p1), e13 = isub(p3, p1);
-  const I volume = idot(icross(e01, e02), e03);
+  std::array<DVec, 11> box, centre;
+  std::array<double, max_slots> radius{};
+  // Tetrahedra recur across face variants, cut options and cones: their bounds are computed once
+  // per box, in a table indexed by the local ids.
+  mutable std::array<Bounds, 11 * 11 * 11 * 11>* memo = nullptr;
+  mutable std::vector<int> used;
+};
+
+// Value of f over the box: plain bound intersected with the mean value form.
+inline I tight(const D& at_box, const D& at_centre, const std::array<double, max_slots>& radius)
+{
+  I mv = at_centre.v;
+  for(int k = 0; k < max_slots; ++k)
+    mv += at_box.g[k] * I(-radius[k], radius[k]);
+  const double lo = (std::max)(mv.inf(), at_box.v.inf()), hi = (std::min)(mv.sup(), at_box.v.sup());
+  return lo <= hi ? I(lo, hi) : at_box.v;
+}
+
+struct Tet_quantities
+{
+  D volume;                   // six times the signed volume
+  std::array<D, 6> cosine;    // cosine of the dihedral angle at each edge
+  std::array<I, 6> edge_sq;   // squared edge lengths
+  std::array<I, 4> normal_sq; // squared norms of the face normals (twice the areas)
+};
+
+static const int tet_edge_faces[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0, 1}};
+
+// The same formula as dihedral_angles_deg: angle between face normals.
+inline Tet_quantities tet_quantities(const DVec& p0, const DVec& p1, const DVec& p2, const DVec& p3)
+{
+  const DVec e01 = dsub(p1, p0), e02 = dsub(p2, p0), e03 = dsub(p3, p0), e12 = dsub(p2, p1), e13 = dsub(p3, p1),
+             e23 = dsub(p3, p2);
+  Tet_quantities q;
+  q.volume = ddot(dcross(e01, e02), e03);
+  const std::array<DVec, 4> n = {dcross(e12, e13), dcross(e02, e03), dcross(e01, e03), dcross(e01, e02)};
+  const std::array<const DVec*, 6> edges = {&e01, &e02, &e03, &e12, &e13, &e23};
+  static const double orientation[4] = {1., -1., 1., -1.};
+  for(int f = 0; f < 4; ++f)
+    q.normal_sq[f] = ddot(n[f], n[f]).v;
+  for(int e = 0; e < 6; ++e)
+  {
+    q.edge_sq[e] = ddot(*edges[e], *edges[e]).v;
+    const int k = tet_edge_faces[e][0], l = tet_edge_faces[e][1];
+    const D nn = ddot(n[k], n[k]) * ddot(n[l], n[l]);
+    const D dot = -(orientation[k] * orientation[l]) * ddot(n[k], n[l]);
+    // cosine = dot / sqrt(nn), differentiated by hand: d(a / sqrt(b)) = da / sqrt(b) - a db / (2 b sqrt(b))
+    D c;
+    if(nn.v.inf() > 0)
+    {
+      const I root = CGAL::sqrt(nn.v);
+      c.v = dot.v / root;
+      for(int s = 0; s < max_slots; ++s)
+        c.g[s] = dot.g[s] / root - dot.v * nn.g[s] / (2 * nn.v * root);
+    }
+    else
+    {
+      c.v = I(-1, 1);
+      for(int s = 0; s < max_slots; ++s)
+        c.g[s] = I(-1e300, 1e300);
+    }
+    q.cosine[e] = c;
+  }
+  return q;
+}
+
+// Bounds on the minimum dihedral angle (degrees) over the box. Lower bound: the larger of
+// acos(upper bound of the cosine) and asin(lower bound of sin = 6V |e| / (|n_k| |n_l|)), the latter
+// valid for acute and obtuse angles alike and far less sensitive to wide boxes. acos and asin are
+// monotone; a margin of 1e-12 rad covers libm's rounding.
+inline Bounds tet_min_angle_bounds(const Box_points& bp, const stencil::Local_tet& t)
+{
+  const Tet_quantities at_box = tet_quantities(bp.box[t[0]], bp.box[t[1]], bp.box[t[2]], bp.box[t[3]]);
+  const Tet_quantities at_centre =
+    tet_quantities(bp.centre[t[0]], bp.centre[t[1]], bp.centre[t[2]], bp.centre[t[3]]);
+  const I volume = tight(at_box.volume, at_centre.volume, bp.radius);
   if(volume.sup() <= 0)
     return {0, 0};
-  const std::array<IVec, 4> n = {icross(e12, e13), icross(e02, e03), icross(e01, e03), icross(e01, e02)};
-  static const int opposite[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0, 1}};
-  static const double orientation[4] = {1., -1., 1., -1.};
   const double to_deg = 180. / 3.14159265358979323846;
   double lo = 180, hi = 180;
   for(int e = 0; e < 6; ++e)
   {
-    const int k = opposite[e][0], l = opposite[e][1];
-    const I nn = idot(n[k], n[k]) * idot(n[l], n[l]);
-    if(nn.inf() <= 0)
-      return {0, hi};
-    const I cosine = -(orientation[k] * orientation[l]) * idot(n[k], n[l]) / CGAL::sqrt(nn);
-    const double c_hi = (std::min)(1., cosine.sup()), c_lo = (std::max)(-1., cosine.inf());
-    lo = (std::min)(lo, (std::acos(c_hi) - 1e-12) * to_deg);
+    const I c = tight(at_box.cosine[e], at_centre.cosine[e], bp.radius);
+    const double c_hi = (std::min)(1., c.sup()), c_lo = (std::max)(-1., c.inf());
+    double lo_e = std::acos(c_hi) - 1e-12;
+    if(volume.inf() > 0)
+    {
+      const I sine = volume * CGAL::sqrt(at_box.edge_sq[e]) /
+                     CGAL::sqrt(at_box.normal_sq[tet_edge_faces[e][0]] * at_box.normal_sq[tet_edge_faces[e][1]]);
+      lo_e = (std::max)(lo_e, std::asin((std::min)(1., sine.inf())) - 1e-12);
+    }
+    lo = (std::min)(lo, lo_e * to_deg);
     hi = (std::min)(hi, (std::acos(c_lo) + 1e-12) * to_deg);
   }
   if(volume.inf() <= 0)
@@ -269,12 +361,18 @@ inline Bounds tet_min_angle_bounds(const IVec& p0, const IVec& p1, const IVec& p
   return {(std::max)(0., lo), hi};
 }
 
-inline Bounds cone_bounds(const stencil::Cone& cone, const std::array<IVec, 11>& pos)
+inline Bounds cone_bounds(const stencil::Cone& cone, const Box_points& bp)
 {
   Bounds b{180, 180};
   for(const stencil::Local_tet& t : cone)
   {
-    const Bounds x = tet_min_angle_bounds(pos[t[0]], pos[t[1]], pos[t[2]], pos[t[3]]);
+    const int key = ((t[0] * 11 + t[1]) * 11 + t[2]) * 11 + t[3];
+    Bounds& x = (*bp.memo)[std::size_t(key)];
+    if(x.lo < 0)
+    {
+      x = tet_min_angle_bounds(bp, t);
+      bp.used.push_back(key);
+    }
     b.lo = (std::min)(b.lo, x.lo);
     b.hi = (std::min)(b.hi, x.hi);
   }
@@ -282,50 +380,54 @@ inline Bounds cone_bounds(const stencil::Cone& cone, const std::array<IVec, 11>&
 }
 
 // A side's angle is the best of its cones (the mesher takes the best): max of the bounds.
-inline Bounds side_bounds(const std::vector<stencil::Cone>& cones, const std::array<IVec, 11>& pos)
+inline Bounds side_bounds(const std::vector<stencil::Cone>& cones, const Box_points& bp)
 {
   Bounds b{-1, -1};
   for(const stencil::Cone& c : cones)
   {
-    const Bounds x = cone_bounds(c, pos);
+    const Bounds x = cone_bounds(c, bp);
     b.lo = (std::max)(b.lo, x.lo);
     b.hi = (std::max)(b.hi, x.hi);
   }
   return b;
 }
 
-// Lower bounds of the inside angle and of the both-sides angle of whatever choose_decomposition
-// can pick when the parameters range over `box` (one interval per cut edge).
-inline Angles stencil_lower_bounds(const stencil::Stencil& st, std::array<IVec, 11> pos)
+// The Steiner point is the centre of the four cut points (the cut quad of a 2+2 pattern).
+inline void set_steiner_point(const std::vector<int>& edges, std::array<DVec, 11>& pos)
 {
-  if(st.cut_polygon_size == 4)
-  {
-    IVec c{I(0), I(0), I(0)};
-    for(int i = 0; i < 4; ++i)
-      for(int k = 0; k < 3; ++k)
-        c[k] += pos[st.cut_polygon[i]][k] / 4;
-    pos[stencil::steiner_vertex] = c;
-  }
+  DVec c;
+  for(int e : edges)
+    for(int k = 0; k < 3; ++k)
+      c[k] = c[k] + 0.25 * pos[4 + e][k];
+  pos[stencil::steiner_vertex] = c;
+}
+
+// Lower bounds of the inside angle and of the both-sides angle of whatever choose_decomposition
+// can pick when the parameters range over the box.
+inline Angles stencil_lower_bounds(const stencil::Stencil& st, const Box_points& bp)
+{
   struct Option_bounds { Bounds in, score; bool steiner; };
   std::vector<Option_bounds> ob;
-  double free_lo = -1, steiner_lo = -1, steiner_hi = -1;
+  double free_lo = -1, free_hi = -1, steiner_lo = -1, steiner_hi = -1;
   for(const stencil::Cut_option& o : st.options)
   {
-    const Bounds in = side_bounds(o.inside_cones, pos), out = side_bounds(o.outside_cones, pos);
+    const Bounds in = side_bounds(o.inside_cones, bp), out = side_bounds(o.outside_cones, bp);
     const Bounds score{(std::min)(in.lo, out.lo), (std::min)(in.hi, out.hi)};
     ob.push_back({in, score, o.uses_steiner});
     if(o.uses_steiner) { steiner_lo = score.lo; steiner_hi = score.hi; }
-    else free_lo = (std::max)(free_lo, score.lo);
+    else { free_lo = (std::max)(free_lo, score.lo); free_hi = (std::max)(free_hi, score.hi); }
   }
-  // The chosen option scores at least the best Steiner-free score, and at least
-  // min(threshold, best of all) (see choose_decomposition).
+  // The best Steiner-free score lies in [free_lo, free_hi]. The chosen option scores at least
+  // that, and at least min(threshold, best of all) (see choose_decomposition).
   const double both = (std::max)(free_lo, (std::min)(steiner_threshold_deg, (std::max)(free_lo, steiner_lo)));
-  // Inside: worst inside angle among the options that can be chosen.
+  // Inside: worst inside angle among the options that can be chosen somewhere in the box.
+  const bool has_steiner = steiner_hi >= 0;
+  const bool steiner_certain = has_steiner && free_hi < steiner_threshold_deg && steiner_lo > free_hi;
+  const bool steiner_possible = has_steiner && free_lo < steiner_threshold_deg && steiner_hi > free_lo;
   double inside = 180;
-  const bool steiner_possible = steiner_hi >= 0 && free_lo < steiner_threshold_deg && steiner_hi > free_lo;
   for(const Option_bounds& o : ob)
   {
-    const bool possible = o.steiner ? steiner_possible : o.score.hi >= free_lo;
+    const bool possible = o.steiner ? steiner_possible : (!steiner_certain && o.score.hi >= free_lo);
     if(possible)
       inside = (std::min)(inside, o.in.lo);
   }
@@ -338,19 +440,41 @@ inline Angles box_lower_bounds(const Tet_class& c, const std::array<int, 4>& s, 
                                const Box& box)
 {
   Protect_FPU_rounding<true> guard;
-  std::array<IVec, 11> pos;
-  std::array<I, 6> t;
-  for(int e : edges)
-    t[e] = I(box.lo[e], box.hi[e]);
+  static thread_local std::array<Bounds, 11 * 11 * 11 * 11> memo = [] {
+    std::array<Bounds, 11 * 11 * 11 * 11> m;
+    m.fill(Bounds{-1, -1});
+    return m;
+  }();
+  Box_points bp;
+  bp.memo = &memo;
   for(int i = 0; i < 4; ++i)
-    pos[i] = {I(c.shape[i][0]), I(c.shape[i][1]), I(c.shape[i][2])};
-  for(int e : edges)
+    for(int k = 0; k < 3; ++k)
+      bp.box[i][k] = bp.centre[i][k] = D(I(c.shape[i][k]));
+  std::array<I, 6> t;
+  for(std::size_t slot = 0; slot < edges.size(); ++slot)
   {
+    const int e = edges[slot];
+    t[e] = I(box.lo[e], box.hi[e]);
+    const I centre_t = (I(box.lo[e]) + I(box.hi[e])) / 2;
+    // Rounding of the centre is harmless: the radius is taken from the rounded centre to both ends.
+    const double mid = CGAL::to_double(centre_t);
+    bp.radius[slot] = (std::max)((I(box.hi[e]) - I(mid)).sup(), (I(mid) - I(box.lo[e])).sup());
     int i = stencil::edge_ends[e][0], j = stencil::edge_ends[e][1];
     if(s[i] < 0)
       std::swap(i, j);
     for(int k = 0; k < 3; ++k)
-      pos[4 + e][k] = I(c.shape[i][k]) + t[e] * (I(c.shape[j][k]) - I(c.shape[i][k]));
+    {
+      const I dir = I(c.shape[j][k]) - I(c.shape[i][k]);
+      D at_box(I(c.shape[i][k]) + t[e] * dir), at_centre(I(c.shape[i][k]) + I(mid) * dir);
+      at_box.g[slot] = at_centre.g[slot] = dir;
+      bp.box[4 + e][k] = at_box;
+      bp.centre[4 + e][k] = at_centre;
+    }
+  }
+  if(edges.size() == 4)
+  {
+    set_steiner_point(edges, bp.box);
+    set_steiner_point(edges, bp.centre);
   }
   const auto certain = [&](int e1, int e2) {
     const I d = t[e1] - t[e2];
@@ -359,10 +483,12 @@ inline Angles box_lower_bounds(const Tet_class& c, const std::array<int, 4>& s, 
   Angles worst{180, 180};
   for(unsigned bits : box_face_bit_variants(s, edges, certain))
   {
-    const Angles a = stencil_lower_bounds(stencil::find_stencil(s, bits), pos);
+    const Angles a = stencil_lower_bounds(stencil::find_stencil(s, bits), bp);
     worst.inside = (std::min)(worst.inside, a.inside);
     worst.both = (std::min)(worst.both, a.both);
   }
+  for(int key : bp.used)
+    memo[std::size_t(key)] = Bounds{-1, -1};
   return worst;
 }
 
@@ -421,6 +547,11 @@ inline void certify_case(const Settings& st, const Tet_class& c, double target_i
   r.certified_inside = r.certified_both = 180;
   for(const Node& n : heap)
   {
+    if(n.lower.both < r.certified_both || n.lower.inside < r.certified_inside)
+    {
+      r.worst_box_lo = n.box.lo;
+      r.worst_box_hi = n.box.hi;
+    }
     r.certified_inside = (std::min)(r.certified_inside, n.lower.inside);
     r.certified_both = (std::min)(r.certified_both, n.lower.both);
   }
