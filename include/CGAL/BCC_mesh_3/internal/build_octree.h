@@ -1,0 +1,373 @@
+// Copyright (c) 2026 BCC_mesh_3 developers.
+// This file is part of BCC_mesh_3, a CGAL-style package.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Author(s)     : BCC_mesh_3 developers
+
+#ifndef CGAL_BCC_MESH_3_INTERNAL_BUILD_OCTREE_H
+#define CGAL_BCC_MESH_3_INTERNAL_BUILD_OCTREE_H
+
+// Stage 1: the octree over the lattice cube (paper, sections 2.1 and 3.1, Fig. 9).
+//
+// * The cube is the one `place_lattice_cube` gives for 2^max_depth cells per side, so the graded and the
+//   uniform lattice share their box and margin (one finest cell around the input bbox).
+// * Linear storage: `Bcc_octree::cells` is an array; a cell's eight children are consecutive, child
+//   `i + 2j + 4k` is the octant (i, j, k). Cells are addressed by their minimal corner in integer
+//   units of the finest cell, so every geometric question on the tree is exact integer arithmetic.
+// * Refinement, top-down. A cell is split while it overlaps the input surface (exact triangle-box
+//   overlap, the predicate CGAL's AABB tree uses for `do_intersect(Bbox_3)`) and one of:
+//     - its depth is below `min_depth` (the coarsest level allowed near the surface),
+//     - `uniform_surface` is set,
+//     - the flatness f = max_{i,j} |n_i - n_j| of eq. (1) over the unit normals of the overlapping
+//       triangles exceeds `flatness`,
+//     - an overlapping triangle is larger than the cell (its longest edge is longer than the cell side),
+//   up to `max_depth`. Cells that do not touch the surface stay leaves, so the tree coarsens inwards.
+//   `grading == false` gives the full tree at `max_depth`.
+//   Why no AABB tree: the candidates of a cell are the triangles that overlap its parent, so a child
+//   is tested only against those (a bbox-bbox reject first, then the exact test). Walking an AABB
+//   tree from the root for every cell would call the same exact predicate on the same triangles and
+//   pay the traversal on top of it.
+// * Balance (`balance_octree`): leaves that share a face OR an edge differ by at most one level. The
+//   face condition is the paper's. The edge condition is what the lattice templates of
+//   build_graded_bcc_lattice.h need: with it, an edge of a leaf has at most one lattice node in its
+//   interior (its midpoint), and a face shared with a twice larger leaf has no split edge, so the
+//   templates "edge midpoint" and "1-depth-disparity face" cover every case. Without it, a leaf of
+//   size 4h could touch a leaf of size h along an edge, putting nodes at quarter points of the
+//   larger leaf's edge. Corner-only contacts need nothing: a leaf corner is always a lattice node.
+
+#include <CGAL/BCC_mesh_3/internal/build_bcc_lattice.h>
+#include <CGAL/BCC_mesh_3/internal/types.h>
+
+#include <CGAL/Bbox_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Intersections_3/Bbox_3_Triangle_3.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace BCC_mesh_3 {
+namespace internal {
+
+// Options of stage 1; the defaults are the package's named-parameter defaults.
+struct Octree_settings
+{
+  int max_depth = 6;            // paper default
+  int min_depth = 2;            // coarsest level of a leaf that touches the surface
+  double flatness = 0.1;        // threshold on eq. (1)
+  bool uniform_surface = false; // every leaf touching the surface at max_depth
+  bool grading = true;          // false: every leaf at max_depth (uniform lattice)
+  bool split_faces_larger_than_cell = true; // the "face larger than the cell" rule of the issue
+};
+
+struct Octree_cell
+{
+  std::array<std::uint32_t, 3> min{}; // minimal corner, in finest-cell units
+  std::int32_t first_child = -1;      // -1 for a leaf
+  std::uint8_t depth = 0;
+  bool touches_surface = false;       // set by build_octree (after balancing: for the refined cells)
+};
+
+// A linear octree over the cube [origin, origin + cube_side]^3, cut into 2^max_depth finest cells per side.
+struct Bcc_octree
+{
+  Coord3 origin{};
+  double cube_side = 0;
+  int max_depth = 0;
+  std::vector<Octree_cell> cells; // cells[0] is the root
+
+  std::uint32_t finest_per_side() const { return std::uint32_t(1) << max_depth; }
+  std::uint32_t cell_size(int depth) const { return std::uint32_t(1) << (max_depth - depth); }
+  bool is_leaf(std::size_t c) const { return cells[c].first_child < 0; }
+
+  // Leaf containing the finest cell (x, y, z); -1 when that cell is outside the cube.
+  std::int32_t locate(std::int64_t x, std::int64_t y, std::int64_t z) const
+  {
+    const std::int64_t n = finest_per_side();
+    if(x < 0 || y < 0 || z < 0 || x >= n || y >= n || z >= n)
+      return -1;
+    std::int32_t c = 0;
+    while(cells[c].first_child >= 0)
+    {
+      const int shift = max_depth - cells[c].depth - 1;
+      const int octant = int((x >> shift) & 1) | (int((y >> shift) & 1) << 1) | (int((z >> shift) & 1) << 2);
+      c = cells[c].first_child + octant;
+    }
+    return c;
+  }
+
+  // Splits leaf `c` into eight leaves; returns the index of the first child.
+  std::int32_t split(std::size_t c)
+  {
+    if(!is_leaf(c) || cells[c].depth >= max_depth)
+      throw std::logic_error("Bcc_octree::split: not a splittable leaf");
+    const std::int32_t first = std::int32_t(cells.size());
+    const Octree_cell parent = cells[c];
+    const std::uint32_t half = cell_size(parent.depth + 1);
+    for(int o = 0; o < 8; ++o)
+    {
+      Octree_cell child;
+      child.depth = std::uint8_t(parent.depth + 1);
+      child.min = {parent.min[0] + ((o & 1) ? half : 0), parent.min[1] + ((o & 2) ? half : 0),
+                   parent.min[2] + ((o & 4) ? half : 0)};
+      cells.push_back(child);
+    }
+    cells[c].first_child = first;
+    return first;
+  }
+
+  std::vector<std::uint32_t> leaves() const
+  {
+    std::vector<std::uint32_t> result;
+    for(std::size_t c = 0; c < cells.size(); ++c)
+      if(is_leaf(c))
+        result.push_back(std::uint32_t(c));
+    return result;
+  }
+
+  Bbox_3 cell_bbox(std::size_t c) const
+  {
+    const double h = cube_side / double(finest_per_side()); // exact: a power-of-two division
+    const double s = double(cell_size(cells[c].depth));
+    const Octree_cell& cell = cells[c];
+    return Bbox_3(origin[0] + double(cell.min[0]) * h, origin[1] + double(cell.min[1]) * h,
+                  origin[2] + double(cell.min[2]) * h, origin[0] + (double(cell.min[0]) + s) * h,
+                  origin[1] + (double(cell.min[1]) + s) * h, origin[2] + (double(cell.min[2]) + s) * h);
+  }
+};
+
+// An octree made of the root only, over the lattice cube of `bbox` at `max_depth` (place_lattice_cube).
+inline void init_octree(const Bbox_3& bbox, int max_depth, Bcc_octree& octree)
+{
+  if(max_depth < 2 || max_depth > 10)
+    throw std::invalid_argument("max_depth must lie in [2, 10]");
+  Bcc_lattice cube;
+  place_lattice_cube(bbox, 1 << max_depth, cube);
+  octree.origin = cube.origin;
+  octree.cube_side = cube.cube_side;
+  octree.max_depth = max_depth;
+  octree.cells.assign(1, Octree_cell());
+}
+
+// 2:1 balance across faces and edges (see the top of this file). Only ever splits leaves.
+inline void balance_octree(Bcc_octree& octree)
+{
+  // The 18 face and edge directions.
+  std::vector<std::array<int, 3> > directions;
+  for(int dz = -1; dz <= 1; ++dz)
+    for(int dy = -1; dy <= 1; ++dy)
+      for(int dx = -1; dx <= 1; ++dx)
+      {
+        const int nz = (dx != 0) + (dy != 0) + (dz != 0);
+        if(nz == 1 || nz == 2)
+          directions.push_back({dx, dy, dz});
+      }
+
+  // Deepest leaves first: a leaf can only force splits of coarser leaves, so processing by
+  // decreasing depth settles most of the tree in one pass; the worklist catches the cascades.
+  std::vector<std::vector<std::uint32_t> > by_depth(octree.max_depth + 1);
+  for(std::uint32_t c : octree.leaves())
+    by_depth[octree.cells[c].depth].push_back(c);
+  for(int d = octree.max_depth; d >= 2; --d)
+  {
+    // Splits forced here create leaves of depth < d only, queued for the later passes.
+    for(std::size_t i = 0; i < by_depth[d].size(); ++i)
+    {
+      const std::uint32_t c = by_depth[d][i];
+      if(!octree.is_leaf(c))
+        continue; // split after it was queued
+      const std::int64_t s = octree.cell_size(d);
+      for(const auto& dir : directions)
+      {
+        std::int64_t p[3];
+        for(int a = 0; a < 3; ++a)
+          p[a] = std::int64_t(octree.cells[c].min[a]) + (dir[a] < 0 ? -1 : (dir[a] > 0 ? s : 0));
+        for(;;)
+        {
+          const std::int32_t n = octree.locate(p[0], p[1], p[2]);
+          if(n < 0 || octree.cells[n].depth + 1 >= d)
+            break;
+          const std::int32_t first = octree.split(std::size_t(n));
+          const int child_depth = octree.cells[first].depth;
+          for(int o = 0; o < 8; ++o)
+            by_depth[child_depth].push_back(std::uint32_t(first + o));
+        }
+      }
+    }
+  }
+}
+
+namespace octree_detail {
+
+struct Triangle_data
+{
+  Epick::Triangle_3 triangle;
+  Bbox_3 bbox;
+  std::array<double, 3> normal{}; // unit normal; zero for a degenerate triangle
+  bool has_normal = false;
+  double longest_edge2 = 0;
+};
+
+// f > threshold, with f = max_{i,j} |n_i - n_j| (eq. 1) over the triangles in `ids`.
+inline bool is_not_flat(const std::vector<Triangle_data>& tris, const std::vector<std::uint32_t>& ids,
+                        double threshold)
+{
+  const Triangle_data* ref = nullptr;
+  const double t2 = threshold * threshold;
+  const auto dist2 = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
+  };
+  bool all_close = true; // every normal within threshold/2 of the reference: then f <= threshold
+  for(std::uint32_t id : ids)
+  {
+    const Triangle_data& t = tris[id];
+    if(!t.has_normal)
+      continue;
+    if(ref == nullptr)
+    {
+      ref = &t;
+      continue;
+    }
+    const double d2 = dist2(t.normal, ref->normal);
+    if(d2 > t2)
+      return true;
+    if(d2 > t2 / 4)
+      all_close = false;
+  }
+  if(all_close)
+    return false;
+  for(std::size_t i = 0; i < ids.size(); ++i)
+  {
+    if(!tris[ids[i]].has_normal)
+      continue;
+    for(std::size_t j = i + 1; j < ids.size(); ++j)
+      if(tris[ids[j]].has_normal && dist2(tris[ids[i]].normal, tris[ids[j]].normal) > t2)
+        return true;
+  }
+  return false;
+}
+
+} // namespace octree_detail
+
+// Stage 1 entry point. `triangles` is a range of triangles, each indexable as t[0], t[1], t[2] giving
+// points indexable as p[0], p[1], p[2] (e.g. std::array<std::array<double,3>,3>), so that any
+// oracle can feed it. `bbox` is the input's bounding box. The result is balanced.
+template <class TriangleRange>
+void build_octree(const TriangleRange& triangles, const Bbox_3& bbox, const Octree_settings& settings,
+                  Bcc_octree& octree)
+{
+  using namespace octree_detail;
+  init_octree(bbox, settings.max_depth, octree);
+  const int max_depth = settings.max_depth;
+
+  if(!settings.grading)
+  {
+    // Full tree: breadth-first splitting of every leaf down to max_depth.
+    std::size_t total = 0;
+    for(int d = 0; d <= max_depth; ++d)
+      total += std::size_t(1) << (3 * d);
+    octree.cells.reserve(total);
+    for(std::size_t c = 0; c < octree.cells.size(); ++c)
+      if(octree.cells[c].depth < max_depth)
+        octree.split(c);
+    for(Octree_cell& cell : octree.cells)
+      cell.touches_surface = true; // not computed: irrelevant without grading
+    return;
+  }
+
+  std::vector<Triangle_data> tris;
+  for(const auto& t : triangles)
+  {
+    Triangle_data d;
+    const Epick::Point_3 p(t[0][0], t[0][1], t[0][2]), q(t[1][0], t[1][1], t[1][2]),
+                         r(t[2][0], t[2][1], t[2][2]);
+    d.triangle = Epick::Triangle_3(p, q, r);
+    d.bbox = p.bbox() + q.bbox() + r.bbox();
+    const double u[3] = {q.x() - p.x(), q.y() - p.y(), q.z() - p.z()};
+    const double v[3] = {r.x() - p.x(), r.y() - p.y(), r.z() - p.z()};
+    const double w[3] = {r.x() - q.x(), r.y() - q.y(), r.z() - q.z()};
+    const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if(len > 0 && std::isfinite(len))
+    {
+      d.normal = {n[0] / len, n[1] / len, n[2] / len};
+      d.has_normal = true;
+    }
+    d.longest_edge2 = (std::max)({u[0] * u[0] + u[1] * u[1] + u[2] * u[2], v[0] * v[0] + v[1] * v[1] + v[2] * v[2],
+                                  w[0] * w[0] + w[1] * w[1] + w[2] * w[2]});
+    tris.push_back(d);
+  }
+
+  // Depth-first refinement; candidates[d] holds the triangles overlapping the current cell of depth d.
+  std::vector<std::vector<std::uint32_t> > candidates(max_depth + 1);
+  candidates[0].reserve(tris.size());
+  {
+    const Bbox_3 root = octree.cell_bbox(0);
+    for(std::uint32_t i = 0; i < tris.size(); ++i)
+      if(CGAL::do_overlap(tris[i].bbox, root) && CGAL::do_intersect(tris[i].triangle, root))
+        candidates[0].push_back(i);
+  }
+
+  const double finest = octree.cube_side / double(octree.finest_per_side());
+  const auto should_split = [&](std::size_t c) {
+    const int d = octree.cells[c].depth;
+    const std::vector<std::uint32_t>& ids = candidates[d];
+    if(ids.empty() || d >= max_depth)
+      return false;
+    if(d < settings.min_depth || settings.uniform_surface)
+      return true;
+    if(settings.split_faces_larger_than_cell)
+    {
+      const double side = finest * double(octree.cell_size(d));
+      for(std::uint32_t id : ids)
+        if(tris[id].longest_edge2 > side * side)
+          return true;
+    }
+    return is_not_flat(tris, ids, settings.flatness);
+  };
+
+  // Explicit stack of (cell, next octant to visit).
+  std::vector<std::pair<std::uint32_t, int> > stack;
+  octree.cells[0].touches_surface = !candidates[0].empty();
+  if(should_split(0))
+  {
+    octree.split(0);
+    stack.emplace_back(0, 0);
+  }
+  while(!stack.empty())
+  {
+    auto& top = stack.back();
+    if(top.second == 8)
+    {
+      stack.pop_back();
+      continue;
+    }
+    const std::uint32_t child = std::uint32_t(octree.cells[top.first].first_child + top.second);
+    ++top.second;
+    const int d = octree.cells[child].depth;
+    const Bbox_3 box = octree.cell_bbox(child);
+    std::vector<std::uint32_t>& mine = candidates[d];
+    mine.clear();
+    for(std::uint32_t id : candidates[d - 1])
+      if(CGAL::do_overlap(tris[id].bbox, box) && CGAL::do_intersect(tris[id].triangle, box))
+        mine.push_back(id);
+    octree.cells[child].touches_surface = !mine.empty();
+    if(should_split(child))
+    {
+      octree.split(child);
+      stack.emplace_back(child, 0);
+    }
+  }
+
+  balance_octree(octree);
+}
+
+} // namespace internal
+} // namespace BCC_mesh_3
+} // namespace CGAL
+
+#endif // CGAL_BCC_MESH_3_INTERNAL_BUILD_OCTREE_H
