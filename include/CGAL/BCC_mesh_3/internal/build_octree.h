@@ -23,9 +23,12 @@
 //   up to `max_depth`. Cells that do not touch the surface stay leaves, so the tree coarsens inwards.
 //   `grading == false` gives the full tree at `max_depth`.
 //   Why no AABB tree: the candidates of a cell are the triangles that overlap its parent, so a child
-//   is tested only against those (a bbox-bbox reject first, then the exact test). Walking an AABB
-//   tree from the root for every cell would call the same exact predicate on the same triangles and
-//   pay the traversal on top of it.
+//   is tested only against those (a bbox-bbox reject first, then the exact test
+//   `CGAL::do_intersect(Epick::Triangle_3, Bbox_3)`, the one `AABB_tree::all_intersected_primitives(Bbox_3)`
+//   calls at its leaves). Walking an AABB tree from the root for every cell calls the same predicate on
+//   the same triangles and pays the traversal on top: on bunny00 (75k faces, one thread) a per-cell
+//   `all_intersected_primitives` refinement took 0.15 s / 0.35 s at depth 6 / 7 without balancing and
+//   without the size rule, this function 0.12 s / 0.22 s with both.
 // * Balance (`balance_octree`): leaves that share a face OR an edge differ by at most one level. The
 //   face condition is the paper's. The edge condition is what the lattice templates of
 //   build_graded_bcc_lattice.h need: with it, an edge of a leaf has at most one lattice node in its
@@ -69,7 +72,8 @@ struct Octree_cell
   std::array<std::uint32_t, 3> min{}; // minimal corner, in finest-cell units
   std::int32_t first_child = -1;      // -1 for a leaf
   std::uint8_t depth = 0;
-  bool touches_surface = false;       // set by build_octree (after balancing: for the refined cells)
+  bool touches_surface = false;       // overlaps an input triangle; exact for the cells of the refinement,
+                                      // false on the leaves that balance_octree creates
 };
 
 // A linear octree over the cube [origin, origin + cube_side]^3, cut into 2^max_depth finest cells per side.
