@@ -83,6 +83,7 @@ void mesh_triangle_mesh(const TriangleMesh& tm, VertexPointMap vpm, const GeomTr
     stats->input_faces = std::size_t(num_faces(tm));
     stats->timings_s.insert(stats->timings_s.begin(), {"oracle", timer.time()});
     stats->certified_min_dihedral_deg = certified_min_dihedral_deg(settings);
+    stats->sampled_min_dihedral_deg = sampled_min_dihedral_deg(settings);
   }
 }
 

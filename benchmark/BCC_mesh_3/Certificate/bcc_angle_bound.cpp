@@ -14,6 +14,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <iostream>
 #include <string>
 
@@ -22,7 +23,7 @@ namespace C = CGAL::BCC_mesh_3::internal::certificate;
 static int usage(const char* argv0)
 {
   std::cerr << "usage: " << argv0
-            << " [--lambda L] [--samples N] [--json] [--paper] [--certify] [--threads T] [--max-boxes B]\n";
+            << " [--lambda L] [--samples N] [--json] [--paper] [--certify] [--threads T] [--max-boxes B] [--svg FILE]\n";
   return 2;
 }
 
@@ -30,6 +31,7 @@ int main(int argc, char** argv)
 {
   C::Settings settings;
   bool json = false;
+  std::string svg;
   for(int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -39,6 +41,7 @@ int main(int argc, char** argv)
     else if(a == "--threads" && has_value) settings.threads = std::atoi(argv[++i]);
     else if(a == "--max-boxes" && has_value) settings.max_boxes_per_case = std::size_t(std::atoll(argv[++i]));
     else if(a == "--json") json = true;
+    else if(a == "--svg" && has_value) svg = argv[++i];
     else if(a == "--paper") settings.paper = true;
     else if(a == "--certify") settings.certify = true;
     else return usage(argv[0]);
@@ -50,6 +53,16 @@ int main(int argc, char** argv)
     return 2;
   }
   const C::Report report = C::run(settings);
+  if(!svg.empty())
+  {
+    std::ofstream os(svg);
+    C::write_svg(os, settings, report);
+    if(!os)
+    {
+      std::cerr << "bcc_angle_bound: error: " << svg << ": cannot write\n";
+      return 1;
+    }
+  }
   if(json)
     C::write_json(std::cout, settings, report);
   else

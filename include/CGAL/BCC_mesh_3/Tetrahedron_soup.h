@@ -50,7 +50,9 @@ struct Statistics
   std::size_t cut_edges = 0;          ///< lattice edges crossed by the surface, before snapping
   std::size_t snapped_nodes = 0;      ///< nodes whose sign snapping set to zero
   std::size_t steiner_points = 0;     ///< vertices added inside cut lattice tetrahedra
-  double certified_min_dihedral_deg = 0; ///< angle bound proved by `bcc_angle_bound` for these settings
+  double certified_min_dihedral_deg = 0; ///< angle bound proved by `bcc_angle_bound --certify` for these settings
+  /// smallest angle `bcc_angle_bound` attains by sampling for these settings: no proved bound can be higher
+  double sampled_min_dihedral_deg = 0;
   std::vector<std::pair<std::string, double> > timings_s; ///< (stage, wall seconds) in pipeline order
 };
 

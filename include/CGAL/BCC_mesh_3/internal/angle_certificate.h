@@ -683,6 +683,59 @@ inline void write_text(std::ostream& os, const Settings& st, const Report& r)
        << r.certified_both << "\n";
 }
 
+// A bar chart of the minimum dihedral angle per cut case (the paper's Fig. 12): one group per
+// (class, sign pattern), bars for the inside part and for both parts, ticks at the proved bounds.
+inline void write_svg(std::ostream& os, const Settings& st, const Report& r)
+{
+  std::vector<const Case_result*> cut;
+  for(const Case_result& c : r.cases)
+    if(c.cut_edges > 0)
+      cut.push_back(&c);
+  const double bar = 5, gap = 4, left = 60, top = 40, height = 300;
+  const double width = left + double(cut.size()) * (2 * bar + gap) + 20;
+  double y_max = 5;
+  for(const Case_result* c : cut)
+    y_max = (std::max)(y_max, c->min_inside);
+  y_max = 5 * std::ceil(y_max / 5);
+  const auto y = [&](double deg) { return top + height * (1 - deg / y_max); };
+  os << std::fixed << std::setprecision(2);
+  os << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << top + height + 110
+     << "\" font-family=\"sans-serif\" font-size=\"10\">\n";
+  os << "<text x=\"" << left << "\" y=\"20\" font-size=\"13\">Minimum dihedral angle per cut case, lambda = "
+     << st.lambda << (st.paper ? " (paper's reading)" : " (this package's rules)") << ": inside (blue), both parts (orange)"
+     << (st.certify ? ", proved bounds (black ticks)" : "") << "</text>\n";
+  for(double deg = 0; deg <= y_max + 1e-9; deg += 5)
+    os << "<line x1=\"" << left << "\" x2=\"" << width - 10 << "\" y1=\"" << y(deg) << "\" y2=\"" << y(deg)
+       << "\" stroke=\"#ddd\"/><text x=\"" << left - 6 << "\" y=\"" << y(deg) + 3 << "\" text-anchor=\"end\">" << deg
+       << "</text>\n";
+  os << "<text x=\"14\" y=\"" << top + height / 2 << "\" transform=\"rotate(-90 14 " << top + height / 2
+     << ")\" text-anchor=\"middle\">degrees</text>\n";
+  os << "<line x1=\"" << left << "\" x2=\"" << width - 10 << "\" y1=\"" << y(r.min_both) << "\" y2=\"" << y(r.min_both)
+     << "\" stroke=\"red\" stroke-dasharray=\"4 2\"/><text x=\"" << left + 4 << "\" y=\"" << y(r.min_both) + 12
+     << "\" fill=\"red\">overall minimum " << r.min_both << "</text>\n";
+  double x = left + gap;
+  for(const Case_result* c : cut)
+  {
+    const double values[2] = {c->min_inside, c->min_both};
+    const double proved[2] = {c->certified_inside, c->certified_both};
+    const char* colour[2] = {"#3b6fb6", "#e08a2c"};
+    for(int k = 0; k < 2; ++k)
+    {
+      const double bx = x + k * bar;
+      os << "<rect x=\"" << bx << "\" y=\"" << y(values[k]) << "\" width=\"" << bar << "\" height=\""
+         << y(0) - y(values[k]) << "\" fill=\"" << colour[k] << "\"/>\n";
+      if(st.certify && proved[k] >= 0)
+        os << "<line x1=\"" << bx << "\" x2=\"" << bx + bar << "\" y1=\"" << y(proved[k]) << "\" y2=\"" << y(proved[k])
+           << "\" stroke=\"black\" stroke-width=\"1.5\"/>\n";
+    }
+    os << "<text x=\"" << x + bar << "\" y=\"" << y(0) + 8 << "\" transform=\"rotate(90 " << x + bar << " " << y(0) + 8
+       << ")\" font-family=\"monospace\">" << (c->tet_class == "regular" ? "" : "t:") << pattern_string(c->signs)
+       << "</text>\n";
+    x += 2 * bar + gap;
+  }
+  os << "</svg>\n";
+}
+
 } // namespace certificate
 } // namespace internal
 } // namespace BCC_mesh_3

@@ -22,31 +22,47 @@ namespace internal {
 struct Certified_bound
 {
   double lambda;
-  double inside_deg; // domain = inside
-  double both_deg;   // inside and outside parts
+  double inside_deg;         // proved, domain = inside
+  double both_deg;           // proved, inside and outside parts
+  double sampled_inside_deg; // attained by sampling, domain = inside
+  double sampled_both_deg;   // attained by sampling, inside and outside parts
 };
 
 // BEGIN GENERATED TABLE
 inline const Certified_bound* certified_bound_table(std::size_t& size)
 {
   static const Certified_bound table[] = {
-    {0.2, 0.0, 0.0},
+    {0.2, 0.0, 0.0, 8.930202, 8.930202},
   };
   size = sizeof(table) / sizeof(table[0]);
   return table;
 }
 // END GENERATED TABLE
 
-// Proved bound for the settings; 0 when lambda is below every tabulated value.
-inline double certified_min_dihedral_deg(const Mesher_settings& s)
+inline const Certified_bound* bound_row(const Mesher_settings& s)
 {
   std::size_t n = 0;
   const Certified_bound* table = certified_bound_table(n);
-  double bound = 0;
+  const Certified_bound* row = nullptr;
   for(std::size_t i = 0; i < n; ++i)
     if(table[i].lambda <= s.lambda)
-      bound = s.domain == Domain::INSIDE ? table[i].inside_deg : table[i].both_deg;
-  return bound;
+      row = &table[i];
+  return row;
+}
+
+// Proved bound for the settings; 0 when lambda is below every tabulated value.
+inline double certified_min_dihedral_deg(const Mesher_settings& s)
+{
+  const Certified_bound* row = bound_row(s);
+  return row ? (s.domain == Domain::INSIDE ? row->inside_deg : row->both_deg) : 0.;
+}
+
+// The sampled minimum of the largest tabulated lambda not above the setting (0 if none): an upper
+// limit on what can be proved, and a bound every mesh is checked against in the tests.
+inline double sampled_min_dihedral_deg(const Mesher_settings& s)
+{
+  const Certified_bound* row = bound_row(s);
+  return row ? (s.domain == Domain::INSIDE ? row->sampled_inside_deg : row->sampled_both_deg) : 0.;
 }
 
 } // namespace internal
