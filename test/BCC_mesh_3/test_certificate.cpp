@@ -59,7 +59,14 @@ std::string certificate_path()
   const char* env = std::getenv("BCC_CERTIFICATE_JSON");
   if(env != nullptr && *env != '\0')
     return env;
-  return std::string(BCC_TEST_DATA_DIR) + "/../../../doc/BCC_mesh_3/certificate/bcc_angle_bound_lambda_0.2.json";
+  // BCC_TEST_DATA_DIR is <repo>/test/BCC_mesh_3/data, which need not exist: strip it instead of using "..".
+  std::string root = BCC_TEST_DATA_DIR;
+  const std::string suffix = "/test/BCC_mesh_3/data";
+  if(root.size() >= suffix.size() && root.compare(root.size() - suffix.size(), suffix.size(), suffix) == 0)
+    root.erase(root.size() - suffix.size());
+  else
+    root += "/../../..";
+  return root + "/doc/BCC_mesh_3/certificate/bcc_angle_bound_lambda_0.2.json";
 }
 
 bool json_field(const std::string& row, const std::string& key, std::string& value)

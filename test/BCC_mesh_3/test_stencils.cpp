@@ -66,7 +66,14 @@ std::string certificate_path()
   const char* env = std::getenv("BCC_CERTIFICATE_JSON");
   if(env != nullptr && *env != '\0')
     return env;
-  return std::string(BCC_TEST_DATA_DIR) + "/../../../doc/BCC_mesh_3/certificate/bcc_angle_bound_lambda_0.2.json";
+  // BCC_TEST_DATA_DIR is <repo>/test/BCC_mesh_3/data, which need not exist: strip it instead of using "..".
+  std::string root = BCC_TEST_DATA_DIR;
+  const std::string suffix = "/test/BCC_mesh_3/data";
+  if(root.size() >= suffix.size() && root.compare(root.size() - suffix.size(), suffix.size(), suffix) == 0)
+    root.erase(root.size() - suffix.size());
+  else
+    root += "/../../..";
+  return root + "/doc/BCC_mesh_3/certificate/bcc_angle_bound_lambda_0.2.json";
 }
 
 // Value of `"key": <number>` or `"key": "<string>"` in `row`; false if the key is missing.
@@ -154,10 +161,13 @@ bool read_certificate(std::vector<Stored_case>& cases, std::string& error)
 }
 
 // The bound a configuration must reach: the certified value, or the sampled one minus 0.05 degree.
-// 1e-6 covers the 6 decimals the file is written with.
+// 1e-6 covers the 6 decimals the file is written with. A configuration whose cut positions lie on
+// the stored run's 25-sample grid must also reach the sampled minimum itself (it is one of the
+// configurations that minimum was taken over; 1e-5 covers the file's rounding and an ulp of t).
 struct Bound
 {
   double inside, both;
+  double sampled_inside, sampled_both;
 };
 
 std::map<std::string, Bound> certificate_bounds(const std::vector<Stored_case>& cases, bool& all_certified)
@@ -168,12 +178,14 @@ std::map<std::string, Bound> certificate_bounds(const std::vector<Stored_case>& 
   {
     Bound b;
     if(c.has_certified)
-      b = {c.certified_inside - 1e-6, c.certified_both - 1e-6};
+      b = {c.certified_inside - 1e-6, c.certified_both - 1e-6, 0, 0};
     else
     {
-      b = {c.min_inside - 0.05, c.min_both - 0.05};
+      b = {c.min_inside - 0.05, c.min_both - 0.05, 0, 0};
       all_certified = false;
     }
+    b.sampled_inside = c.min_inside - 1e-5;
+    b.sampled_both = c.min_both - 1e-5;
     bounds[c.tet_class + " " + c.signs] = b;
   }
   return bounds;
@@ -338,7 +350,8 @@ struct Checker
   const std::map<std::string, Bound>* bounds = nullptr; // certificate oracle, for class "regular"
   std::string class_name;
   std::mt19937* rng = nullptr;
-  std::size_t configurations = 0, failures = 0, oracle_checks = 0, neighbour_checks = 0;
+  std::size_t configurations = 0, failures = 0, oracle_checks = 0, grid_oracle_checks = 0, neighbour_checks = 0;
+  bool on_sample_grid = false; // the current configuration's cut positions are on the 25-sample grid
   double min_inside_seen = 180, min_both_seen = 180;
 
   bool report(const Config& c, const Decomposition& d, const std::string& what)
@@ -426,6 +439,16 @@ struct Checker
         if(!(min_both >= it->second.both))
           report(c, d, "min dihedral (both sides) " + std::to_string(min_both) + " below the certified " +
                          std::to_string(it->second.both));
+        if(on_sample_grid)
+        {
+          ++grid_oracle_checks;
+          if(!(min_inside >= it->second.sampled_inside))
+            report(c, d, "inside min dihedral " + std::to_string(min_inside) + " below the stored sampled minimum " +
+                           std::to_string(it->second.sampled_inside));
+          if(!(min_both >= it->second.sampled_both))
+            report(c, d, "min dihedral (both sides) " + std::to_string(min_both) +
+                           " below the stored sampled minimum " + std::to_string(it->second.sampled_both));
+        }
       }
     }
 
@@ -577,9 +600,10 @@ void run_class(I::Lattice_tet_class tet_class, const std::map<std::string, Bound
   checker.bounds = bounds;
   std::mt19937 rng(20260611u);
   std::uniform_real_distribution<double> uniform(lambda, 1 - lambda);
+  // 5 values per cut edge, computed as the certificate computes its 25-sample grid (every 6th value)
   std::vector<double> grid;
   for(int k = 0; k < 5; ++k)
-    grid.push_back(lambda + (1 - 2 * lambda) * k / 4.);
+    grid.push_back(lambda + (1 - 2 * lambda) * double(6 * k) / double(24));
 
   for(int p = 0; p < 81; ++p)
   {
@@ -607,6 +631,7 @@ void run_class(I::Lattice_tet_class tet_class, const std::map<std::string, Bound
         rest /= grid.size();
       }
       const std::vector<double> neighbour_t = {grid[index % 5], grid[(index / 5 + 2) % 5], grid[(index + 4) % 5]};
+      checker.on_sample_grid = true;
       for(const std::array<int, 4>& ids : distinct_id_orders(c))
       {
         c.ids = ids;
@@ -622,6 +647,7 @@ void run_class(I::Lattice_tet_class tet_class, const std::map<std::string, Bound
       c.ids = {0, 1, 2, 3};
       std::shuffle(c.ids.begin(), c.ids.end(), rng);
       const std::vector<double> neighbour_t = {uniform(rng), uniform(rng), uniform(rng)};
+      checker.on_sample_grid = false;
       checker.check(c, neighbour_t);
     }
     // extreme positions: all at lambda or 1 - lambda, mixed
@@ -629,11 +655,12 @@ void run_class(I::Lattice_tet_class tet_class, const std::map<std::string, Bound
     {
       c.t.fill(-1);
       for(std::size_t i = 0; i < cut.size(); ++i)
-        c.t[cut[i]] = ((mask >> i) & 1u) ? 1 - lambda : lambda;
+        c.t[cut[i]] = ((mask >> i) & 1u) ? grid.back() : grid.front();
+      checker.on_sample_grid = true;
       for(const std::array<int, 4>& ids : distinct_id_orders(c))
       {
         c.ids = ids;
-        checker.check(c, {lambda, 1 - lambda, 0.5});
+        checker.check(c, {grid.front(), grid.back(), grid[2]});
       }
     }
   }
@@ -660,6 +687,7 @@ TEST(BCC_stencils, regular_class_decompositions_are_valid_conforming_and_certifi
   // The oracle part needs the stored certificate: its absence is a failure, not a skip.
   ASSERT_TRUE(have_certificate) << error;
   EXPECT_EQ(checker.oracle_checks, checker.configurations);
+  EXPECT_GT(checker.grid_oracle_checks, 10000u);
 }
 
 TEST(BCC_stencils, box_boundary_class_decompositions_are_valid_and_conforming)
