@@ -13,6 +13,7 @@
 #include <CGAL/Exact_rational.h>
 #include <CGAL/enum.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -33,9 +34,12 @@ struct Crossing_parameter
   Interval_nt<false> a, b;        // filtered determinants
 
   Crossing_parameter() = default;
+  // The plane's points are sorted so that the filtered values, hence the rounded t, depend on the
+  // plane only and not on how the input lists the triangle's vertices.
   Crossing_parameter(const Coord3& p_, const Coord3& q_, const std::array<Coord3, 3>& plane_)
     : p(p_), q(q_), plane(plane_)
   {
+    std::sort(plane.begin(), plane.end());
     Protect_FPU_rounding<true> guard;
     a = CGAL::abs(orientation_determinant<Interval_nt<false> >(p));
     b = CGAL::abs(orientation_determinant<Interval_nt<false> >(q));

@@ -87,7 +87,10 @@ public:
         continue;
       const Crossing_parameter c(p, q, {Coord3{t0.x(), t0.y(), t0.z()}, Coord3{t1.x(), t1.y(), t1.z()},
                                         Coord3{t2.x(), t2.y(), t2.z()}});
-      if(!found || compare_positions(c, true, best, true) == SMALLER)
+      // Among crossings at the same position (through an input edge or vertex) the smallest plane
+      // wins, so that the choice does not depend on the order of the input faces either.
+      const Comparison_result r = found ? compare_positions(c, true, best, true) : SMALLER;
+      if(r == SMALLER || (r == EQUAL && c.plane < best.plane))
       {
         best = c;
         found = true;
