@@ -19,16 +19,16 @@ for lambda in 0.1 0.15 0.2 0.25 0.3 0.35 0.4 0.45; do
   boxes=$boxes_other
   [ "$lambda" = 0.2 ] && boxes=$boxes_default
   json=$out/bcc_angle_bound_lambda_$lambda.json
-  svg=()
-  [ "$lambda" = 0.2 ] && svg=(--svg "$out/cases_lambda_0.2.svg")
   if [ "${BCC_CERT_REUSE:-0}" != 1 ] || [ ! -s "$json" ]; then
-    "$program" --lambda "$lambda" --samples 25 --certify --max-boxes "$boxes" --json "${svg[@]}" > "$json.tmp"
+    "$program" --lambda "$lambda" --samples 25 --certify --max-boxes "$boxes" --json > "$json.tmp"
     mv "$json.tmp" "$json"
   fi
   rows+="    {$lambda, $(value certified_min_dihedral_deg "$json"), $(value certified_min_dihedral_deg_both "$json"), "
   rows+="$(value min_dihedral_deg "$json"), $(value min_dihedral_deg_both "$json")},"$'\n'
   echo "lambda $lambda done" >&2
 done
+"$program" --lambda 0.2 --samples 25 --svg "$out/cases_lambda_0.2.svg" > /dev/null
+"$program" --lambda 0.2 --samples 25 --paper --svg "$out/cases_paper_lambda_0.2.svg" > /dev/null
 "$program" --lambda 0.2 --samples 200 --paper --json > "$out/bcc_angle_bound_paper_lambda_0.2.json"
 
 awk -v rows="$rows" '

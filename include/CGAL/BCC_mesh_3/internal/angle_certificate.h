@@ -691,7 +691,7 @@ inline void write_svg(std::ostream& os, const Settings& st, const Report& r)
   for(const Case_result& c : r.cases)
     if(c.cut_edges > 0)
       cut.push_back(&c);
-  const double bar = 5, gap = 4, left = 60, top = 40, height = 300;
+  const double bar = 5, gap = 4, left = 60, top = 50, height = 300;
   const double width = left + double(cut.size()) * (2 * bar + gap) + 20;
   double y_max = 5;
   for(const Case_result* c : cut)
@@ -711,8 +711,8 @@ inline void write_svg(std::ostream& os, const Settings& st, const Report& r)
   os << "<text x=\"14\" y=\"" << top + height / 2 << "\" transform=\"rotate(-90 14 " << top + height / 2
      << ")\" text-anchor=\"middle\">degrees</text>\n";
   os << "<line x1=\"" << left << "\" x2=\"" << width - 10 << "\" y1=\"" << y(r.min_both) << "\" y2=\"" << y(r.min_both)
-     << "\" stroke=\"red\" stroke-dasharray=\"4 2\"/><text x=\"" << left + 4 << "\" y=\"" << y(r.min_both) + 12
-     << "\" fill=\"red\">overall minimum " << r.min_both << "</text>\n";
+     << "\" stroke=\"red\" stroke-dasharray=\"4 2\"/><text x=\"" << left << "\" y=\"34\" fill=\"red\">dashed: overall minimum "
+     << r.min_both << " degrees; labels: sign pattern of corners 0-3 (t: second tetrahedron class)</text>\n";
   double x = left + gap;
   for(const Case_result* c : cut)
   {

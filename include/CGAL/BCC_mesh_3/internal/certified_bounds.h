@@ -8,12 +8,15 @@
 
 // Minimum dihedral angles proved by `bcc_angle_bound --certify` (interval branch and bound over
 // every lattice tetrahedron class, sign pattern and cut position) for the mesher's rules. The
-// configurations allowed for a lambda are a subset of those for any smaller lambda, so the bound
-// for a lambda is that of the largest tabulated lambda not above it.
+// configurations allowed for a lambda are a subset of those for any smaller lambda, so a bound
+// proved for a lambda holds for every larger one.
 // Regenerate with benchmark/BCC_mesh_3/Certificate/make_certified_bounds.sh.
 
 #include <CGAL/BCC_mesh_3/Tetrahedron_soup.h>
 #include <CGAL/BCC_mesh_3/internal/BCC_mesher_3.h>
+
+#include <algorithm>
+#include <cstddef>
 
 namespace CGAL {
 namespace BCC_mesh_3 {
@@ -32,7 +35,14 @@ struct Certified_bound
 inline const Certified_bound* certified_bound_table(std::size_t& size)
 {
   static const Certified_bound table[] = {
-    {0.2, 0.0, 0.0, 8.930202, 8.930202},
+    {0.1, 0.000000, 0.000000, 4.755431, 4.755431},
+    {0.15, 0.000000, 0.000000, 6.989922, 6.989922},
+    {0.2, 3.054955, 3.075496, 8.930202, 8.930202},
+    {0.25, 0.000000, 0.000000, 10.001515, 10.001515},
+    {0.3, 0.600664, 1.231591, 10.000485, 10.000485},
+    {0.35, 2.261741, 2.576122, 10.000313, 10.000313},
+    {0.4, 3.952562, 8.988854, 10.000420, 10.000420},
+    {0.45, 7.438169, 10.000000, 10.001369, 10.001369},
   };
   size = sizeof(table) / sizeof(table[0]);
   return table;
@@ -50,15 +60,22 @@ inline const Certified_bound* bound_row(const Mesher_settings& s)
   return row;
 }
 
-// Proved bound for the settings; 0 when lambda is below every tabulated value.
+// Proved bound for the settings: a bound proved for a smaller lambda holds for a larger one (its
+// configurations are a subset), so the best proved bound among tabulated lambdas not above the
+// setting; 0 when lambda is below every tabulated value.
 inline double certified_min_dihedral_deg(const Mesher_settings& s)
 {
-  const Certified_bound* row = bound_row(s);
-  return row ? (s.domain == Domain::INSIDE ? row->inside_deg : row->both_deg) : 0.;
+  std::size_t n = 0;
+  const Certified_bound* table = certified_bound_table(n);
+  double bound = 0;
+  for(std::size_t i = 0; i < n; ++i)
+    if(table[i].lambda <= s.lambda)
+      bound = (std::max)(bound, s.domain == Domain::INSIDE ? table[i].inside_deg : table[i].both_deg);
+  return bound;
 }
 
-// The sampled minimum of the largest tabulated lambda not above the setting (0 if none): an upper
-// limit on what can be proved, and a bound every mesh is checked against in the tests.
+// The sampled minimum at the largest tabulated lambda not above the setting (0 if none): what the
+// enumeration attains there, so no proved bound for that lambda can exceed it.
 inline double sampled_min_dihedral_deg(const Mesher_settings& s)
 {
   const Certified_bound* row = bound_row(s);
