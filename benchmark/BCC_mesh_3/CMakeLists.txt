@@ -4,33 +4,9 @@
 cmake_minimum_required(VERSION 3.16)
 project(BCC_mesh_3_Benchmarks CXX)
 
-if(NOT TARGET BCC_mesh_3) # standalone: do what the top-level CMakeLists.txt would have done
-  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type: Release, Debug, RelWithDebInfo or MinSizeRel" FORCE)
-  endif()
-  set(CMAKE_CXX_STANDARD 17)
-  set(CMAKE_CXX_STANDARD_REQUIRED ON)
-  set(CMAKE_CXX_EXTENSIONS OFF)
-  get_filename_component(BCC_MESH_3_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
-  if(DEFINED ENV{BCC_DATA_DIR} AND NOT "$ENV{BCC_DATA_DIR}" STREQUAL "")
-    set(_bcc_data_dir_default "$ENV{BCC_DATA_DIR}")
-  else()
-    set(_bcc_data_dir_default "${BCC_MESH_3_SOURCE_DIR}/build/data")
-  endif()
-  set(BCC_DATA_DIR "${_bcc_data_dir_default}" CACHE PATH "Folder holding meshes/*.off (see scripts/setup.sh)")
-  if(NOT CGAL_DATA_DIR)
-    set(CGAL_DATA_DIR "${BCC_DATA_DIR}")
-  endif()
-  find_package(CGAL REQUIRED)
-  add_library(BCC_mesh_3 INTERFACE)
-  add_library(CGAL::BCC_mesh_3 ALIAS BCC_mesh_3)
-  target_include_directories(BCC_mesh_3 BEFORE INTERFACE "${BCC_MESH_3_SOURCE_DIR}/include")
-  target_compile_features(BCC_mesh_3 INTERFACE cxx_std_17)
-  target_link_libraries(BCC_mesh_3 INTERFACE CGAL::CGAL)
-endif()
-
-# The package headers come before any installed CGAL (benchmark/Alpha_wrap_3 habit).
-include_directories(BEFORE ../../include)
+# Build type, C++17, BCC_DATA_DIR, find_package(CGAL), the target CGAL::BCC_mesh_3 and include/ first on the
+# include path; a no-op when the top-level CMakeLists.txt has already included it.
+include("${CMAKE_CURRENT_SOURCE_DIR}/../../cmake/BCC_mesh_3_package.cmake")
 
 # Optional parallelism. BCC_MESH_3_TBB_TARGET is CGAL::TBB_support when TBB was found, empty otherwise, so a
 # target can always write `target_link_libraries(<t> PRIVATE ${BCC_MESH_3_TBB_TARGET})`.
@@ -69,7 +45,7 @@ function(bcc_mesh_3_add_benchmark target source)
   endif()
   target_compile_definitions(${target} PRIVATE
     "BCC_DEFAULT_DATA_DIR=\"${BCC_DATA_DIR}\""
-    "BCC_DEFAULT_SURFACE=\"${BCC_MESH_3_SOURCE_DIR}/examples/BCC_mesh_3/data/bcc_default_surface.off\"")
+    "BCC_DEFAULT_SURFACE=\"${BCC_DEFAULT_SURFACE}\"")
 endfunction()
 
 # Certificate/: checks the stencil table's dihedral-angle bound (includes exactly the header the mesher uses).

@@ -4,27 +4,12 @@
 cmake_minimum_required(VERSION 3.16)
 project(BCC_mesh_3_Examples CXX)
 
-if(NOT TARGET BCC_mesh_3) # standalone: do what the top-level CMakeLists.txt would have done
-  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type: Release, Debug, RelWithDebInfo or MinSizeRel" FORCE)
-  endif()
-  set(CMAKE_CXX_STANDARD 17)
-  set(CMAKE_CXX_STANDARD_REQUIRED ON)
-  set(CMAKE_CXX_EXTENSIONS OFF)
-  get_filename_component(BCC_MESH_3_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
-  find_package(CGAL REQUIRED)
-  add_library(BCC_mesh_3 INTERFACE)
-  add_library(CGAL::BCC_mesh_3 ALIAS BCC_mesh_3)
-  target_include_directories(BCC_mesh_3 BEFORE INTERFACE "${BCC_MESH_3_SOURCE_DIR}/include")
-  target_compile_features(BCC_mesh_3 INTERFACE cxx_std_17)
-  target_link_libraries(BCC_mesh_3 INTERFACE CGAL::CGAL)
-endif()
+# Build type, C++17, BCC_DATA_DIR, find_package(CGAL), the target CGAL::BCC_mesh_3 and include/ first on the
+# include path; a no-op when the top-level CMakeLists.txt has already included it.
+include("${CMAKE_CURRENT_SOURCE_DIR}/../../cmake/BCC_mesh_3_package.cmake")
 
-# The package headers come before any installed CGAL (benchmark/Alpha_wrap_3 habit).
-include_directories(BEFORE ../../include)
-
-# The bundled default input (a torus with a varying tube radius, made by make_default_surface.cpp).
-set(BCC_DEFAULT_SURFACE "${CMAKE_CURRENT_SOURCE_DIR}/data/bcc_default_surface.off")
+# BCC_DEFAULT_SURFACE (set by the file above) is data/bcc_default_surface.off of this folder: the bundled default
+# input (a torus with a varying tube radius, made by make_default_surface.cpp).
 
 # bcc_mesh_3_add_example(<target> [<source>])
 #   Adds the program <target> built from <source> (default: <target>.cpp) if that file exists, so that the
