@@ -597,7 +597,7 @@ TEST_P(Public_mesh, depth_6_is_valid_and_certified)
   std::ostringstream os;
   os << std::fixed << std::setprecision(3) << GetParam() << ": " << c3t3.number_of_cells_in_complex()
      << " tets, min dihedral " << min_angle << " deg (certified " << stats.certified_min_dihedral_deg
-     << "), volume error " << std::setprecision(4) << 100 * error << " %, snapped " << stats.snapped_nodes
+     << ", sampled " << stats.sampled_min_dihedral_deg << "), volume error " << std::setprecision(4) << 100 * error << " %, snapped " << stats.snapped_nodes
      << ", steiner " << stats.steiner_points << "; times (s):" << std::setprecision(3);
   for(const auto& t : stats.timings_s)
     os << " " << t.first << " " << t.second;
