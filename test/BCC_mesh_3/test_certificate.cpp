@@ -11,6 +11,8 @@
 #include <CGAL/BCC_mesh_3/internal/angle_certificate.h>
 #include <CGAL/BCC_mesh_3/internal/certified_bounds.h>
 
+#include "stored_certificate.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -32,133 +34,7 @@ namespace C = CGAL::BCC_mesh_3::internal::certificate;
 namespace I = CGAL::BCC_mesh_3::internal;
 using CGAL::BCC_mesh_3::Domain;
 
-// ---- the stored certificate (tiny ad-hoc reader, no JSON library) ------------------------------
-
-struct Stored_case
-{
-  std::string tet_class, signs;
-  double min_inside = -1, min_both = -1;
-  double certified_inside = -1, certified_both = -1;
-  bool has_certified = false;
-};
-
-struct Stored_run
-{
-  double lambda = -1;
-  int samples = -1;
-  double min_inside = -1, min_both = -1;
-  bool has_certified = false;
-  double certified_inside = -1, certified_both = -1;
-  std::vector<Stored_case> cases;
-};
-
-// The stored run; the environment variable BCC_CERTIFICATE_JSON may point to another file (to check a
-// fresh `bcc_angle_bound --certify --json` output before it replaces the stored one).
-std::string certificate_path()
-{
-  const char* env = std::getenv("BCC_CERTIFICATE_JSON");
-  if(env != nullptr && *env != '\0')
-    return env;
-  // BCC_TEST_DATA_DIR is <repo>/test/BCC_mesh_3/data, which need not exist: strip it instead of using "..".
-  std::string root = BCC_TEST_DATA_DIR;
-  const std::string suffix = "/test/BCC_mesh_3/data";
-  if(root.size() >= suffix.size() && root.compare(root.size() - suffix.size(), suffix.size(), suffix) == 0)
-    root.erase(root.size() - suffix.size());
-  else
-    root += "/../../..";
-  return root + "/doc/BCC_mesh_3/certificate/bcc_angle_bound_lambda_0.2.json";
-}
-
-bool json_field(const std::string& row, const std::string& key, std::string& value)
-{
-  const std::string pattern = "\"" + key + "\"";
-  std::size_t p = row.find(pattern);
-  if(p == std::string::npos)
-    return false;
-  p = row.find(':', p + pattern.size());
-  if(p == std::string::npos)
-    return false;
-  ++p;
-  while(p < row.size() && std::isspace((unsigned char)row[p]))
-    ++p;
-  if(p < row.size() && row[p] == '"')
-  {
-    const std::size_t q = row.find('"', p + 1);
-    if(q == std::string::npos)
-      return false;
-    value = row.substr(p + 1, q - p - 1);
-    return true;
-  }
-  std::size_t q = p;
-  while(q < row.size() && (std::isdigit((unsigned char)row[q]) || row[q] == '-' || row[q] == '+' || row[q] == '.' ||
-                           row[q] == 'e' || row[q] == 'E'))
-    ++q;
-  value = row.substr(p, q - p);
-  return q > p;
-}
-
-bool json_number(const std::string& row, const std::string& key, double& x)
-{
-  std::string v;
-  if(!json_field(row, key, v))
-    return false;
-  char* end = nullptr;
-  x = std::strtod(v.c_str(), &end);
-  return end != v.c_str();
-}
-
-bool read_certificate(Stored_run& run, std::string& error)
-{
-  std::ifstream in(certificate_path());
-  if(!in)
-  {
-    error = "cannot open " + certificate_path() + " (the stored certificate run)";
-    return false;
-  }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
-  std::size_t p = text.find("\"cases\"");
-  if(p == std::string::npos)
-  {
-    error = "no \"cases\" in " + certificate_path();
-    return false;
-  }
-  const std::string header = text.substr(0, p);
-  double samples = -1;
-  if(!json_number(header, "lambda", run.lambda) || !json_number(header, "samples", samples) ||
-     !json_number(header, "min_dihedral_deg", run.min_inside) || !json_number(header, "min_dihedral_deg_both", run.min_both))
-  {
-    error = "the header of " + certificate_path() + " lacks lambda, samples or the minima";
-    return false;
-  }
-  run.samples = int(samples);
-  run.has_certified = json_number(header, "certified_min_dihedral_deg", run.certified_inside) &&
-                      json_number(header, "certified_min_dihedral_deg_both", run.certified_both);
-  p = text.find("\"class\"", p);
-  while(p != std::string::npos)
-  {
-    const std::size_t next = text.find("\"class\"", p + 7);
-    const std::string row = text.substr(p, next == std::string::npos ? std::string::npos : next - p);
-    Stored_case c;
-    if(!json_field(row, "class", c.tet_class) || !json_field(row, "signs", c.signs) ||
-       !json_number(row, "min_dihedral_deg", c.min_inside) || !json_number(row, "min_dihedral_deg_both", c.min_both))
-    {
-      error = "malformed case row: " + row.substr(0, 200);
-      return false;
-    }
-    c.has_certified = json_number(row, "certified_min_dihedral_deg", c.certified_inside) &&
-                      json_number(row, "certified_min_dihedral_deg_both", c.certified_both);
-    run.cases.push_back(c);
-    p = next;
-  }
-  if(run.cases.empty())
-  {
-    error = "no case rows in " + certificate_path();
-    return false;
-  }
-  return true;
-}
+using namespace stored_certificate;
 
 std::string key_of(const std::string& tet_class, const std::string& signs) { return tet_class + " " + signs; }
 

@@ -23,6 +23,8 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include "stored_certificate.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -49,116 +51,7 @@ using I::Coord3;
 
 const double lambda = 0.2;
 
-// ---- the stored certificate (tiny ad-hoc reader, no JSON library) ------------------------------
-
-struct Stored_case
-{
-  std::string tet_class, signs;
-  double min_inside = -1, min_both = -1;             // sampled
-  double certified_inside = -1, certified_both = -1; // proved (-1 when absent)
-  bool has_certified = false;
-};
-
-// The stored run; the environment variable BCC_CERTIFICATE_JSON may point to another file (to check a
-// fresh `bcc_angle_bound --certify --json` output before it replaces the stored one).
-std::string certificate_path()
-{
-  const char* env = std::getenv("BCC_CERTIFICATE_JSON");
-  if(env != nullptr && *env != '\0')
-    return env;
-  // BCC_TEST_DATA_DIR is <repo>/test/BCC_mesh_3/data, which need not exist: strip it instead of using "..".
-  std::string root = BCC_TEST_DATA_DIR;
-  const std::string suffix = "/test/BCC_mesh_3/data";
-  if(root.size() >= suffix.size() && root.compare(root.size() - suffix.size(), suffix.size(), suffix) == 0)
-    root.erase(root.size() - suffix.size());
-  else
-    root += "/../../..";
-  return root + "/doc/BCC_mesh_3/certificate/bcc_angle_bound_lambda_0.2.json";
-}
-
-// Value of `"key": <number>` or `"key": "<string>"` in `row`; false if the key is missing.
-bool json_field(const std::string& row, const std::string& key, std::string& value)
-{
-  const std::string pattern = "\"" + key + "\"";
-  std::size_t p = row.find(pattern);
-  if(p == std::string::npos)
-    return false;
-  p = row.find(':', p + pattern.size());
-  if(p == std::string::npos)
-    return false;
-  ++p;
-  while(p < row.size() && std::isspace((unsigned char)row[p]))
-    ++p;
-  if(p < row.size() && row[p] == '"')
-  {
-    const std::size_t q = row.find('"', p + 1);
-    if(q == std::string::npos)
-      return false;
-    value = row.substr(p + 1, q - p - 1);
-    return true;
-  }
-  std::size_t q = p;
-  while(q < row.size() && (std::isdigit((unsigned char)row[q]) || row[q] == '-' || row[q] == '+' || row[q] == '.' ||
-                           row[q] == 'e' || row[q] == 'E'))
-    ++q;
-  value = row.substr(p, q - p);
-  return q > p;
-}
-
-bool json_number(const std::string& row, const std::string& key, double& x)
-{
-  std::string v;
-  if(!json_field(row, key, v))
-    return false;
-  char* end = nullptr;
-  x = std::strtod(v.c_str(), &end);
-  return end != v.c_str();
-}
-
-// Reads the `cases` rows; false (and a message) if the file is missing or unreadable.
-bool read_certificate(std::vector<Stored_case>& cases, std::string& error)
-{
-  std::ifstream in(certificate_path());
-  if(!in)
-  {
-    error = "cannot open " + certificate_path();
-    return false;
-  }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
-  std::size_t p = text.find("\"cases\"");
-  if(p == std::string::npos)
-  {
-    error = "no \"cases\" in " + certificate_path();
-    return false;
-  }
-  // one row per "class" key; a row ends where the next one starts
-  p = text.find("\"class\"", p);
-  while(p != std::string::npos)
-  {
-    const std::size_t next = text.find("\"class\"", p + 7);
-    const std::string row = text.substr(p, next == std::string::npos ? std::string::npos : next - p);
-    Stored_case c;
-    if(!json_field(row, "class", c.tet_class) || !json_field(row, "signs", c.signs) ||
-       !json_number(row, "min_dihedral_deg", c.min_inside) || !json_number(row, "min_dihedral_deg_both", c.min_both))
-    {
-      error = "malformed case row: " + row.substr(0, 200);
-      return false;
-    }
-    const bool ci = json_number(row, "certified_min_dihedral_deg", c.certified_inside);
-    const bool cb = json_number(row, "certified_min_dihedral_deg_both", c.certified_both);
-    c.has_certified = ci && cb;
-    cases.push_back(c);
-    p = next;
-  }
-  if(cases.empty())
-  {
-    error = "no case rows in " + certificate_path();
-    return false;
-  }
-  return true;
-}
+using namespace stored_certificate;
 
 // The bound a configuration must reach: the certified value, or the sampled one minus 0.05 degree.
 // 1e-6 covers the 6 decimals the file is written with. A configuration whose cut positions lie on
@@ -668,9 +561,10 @@ void run_class(I::Lattice_tet_class tet_class, const std::map<std::string, Bound
 
 TEST(BCC_stencils, regular_class_decompositions_are_valid_conforming_and_certified)
 {
-  std::vector<Stored_case> cases;
+  Stored_run run;
   std::string error;
-  const bool have_certificate = read_certificate(cases, error);
+  const bool have_certificate = read_certificate(run, error);
+  const std::vector<Stored_case>& cases = run.cases;
   bool all_certified = false;
   const std::map<std::string, Bound> bounds = have_certificate ? certificate_bounds(cases, all_certified)
                                                                : std::map<std::string, Bound>();
@@ -767,9 +661,10 @@ TEST(BCC_stencils, uncut_patterns_are_not_in_the_table)
 // The stored certificate's rows for uncut patterns are the lattice tetrahedra themselves.
 TEST(BCC_stencils, certificate_rows_of_uncut_patterns_match_the_lattice_shapes)
 {
-  std::vector<Stored_case> cases;
+  Stored_run run;
   std::string error;
-  ASSERT_TRUE(read_certificate(cases, error)) << error;
+  ASSERT_TRUE(read_certificate(run, error)) << error;
+  const std::vector<Stored_case>& cases = run.cases;
   std::size_t uncut_rows = 0;
   for(const Stored_case& c : cases)
   {

@@ -70,7 +70,12 @@ inline double certified_min_dihedral_deg(const Mesher_settings& s)
   double bound = 0;
   for(std::size_t i = 0; i < n; ++i)
     if(table[i].lambda <= s.lambda)
-      bound = (std::max)(bound, s.domain == Domain::INSIDE ? table[i].inside_deg : table[i].both_deg);
+    {
+      // The inside part is part of both parts: the both-sides bound holds for it too.
+      const double row = s.domain == Domain::INSIDE ? (std::max)(table[i].inside_deg, table[i].both_deg)
+                                                    : table[i].both_deg;
+      bound = (std::max)(bound, row);
+    }
   return bound;
 }
 
