@@ -226,6 +226,26 @@ private:
     m_lattice.tet_classes.push_back(cls);
   }
 
+  // One tetrahedron (p, q, a, b) per edge ab of the face with corners fc, or two through the edge's
+  // midpoint when that midpoint is a node (the edge is split by a finer leaf around it).
+  void emit_face_edges(const Int3& p, const Int3& q, const std::array<Int3, 4>& fc, Graded_tet_class whole,
+                       Graded_tet_class half)
+  {
+    for(int e = 0; e < 4; ++e)
+    {
+      const Int3& a = fc[e];
+      const Int3& b = fc[(e + 1) % 4];
+      const Int3 m = mid(a, b);
+      if(has_node(m))
+      {
+        emit(p, q, a, m, half);
+        emit(p, q, m, b, half);
+      }
+      else
+        emit(p, q, a, b, whole);
+    }
+  }
+
   // Leaf (finest-cell units) across the face of leaf c at doubled in-face point `in_face`.
   std::int32_t across(std::uint32_t c, int axis, int side, const Int3& in_face) const
   {
@@ -266,19 +286,7 @@ private:
       }
       const Int3 g = mid(fc[0], fc[2]);
       add_node(g);
-      for(int e = 0; e < 4; ++e)
-      {
-        const Int3& a = fc[e];
-        const Int3& b = fc[(e + 1) % 4];
-        const Int3 m = mid(a, b);
-        if(has_node(m))
-        {
-          emit(cc, g, a, m, Graded_tet_class::BOX_BOUNDARY_EIGHTH);
-          emit(cc, g, m, b, Graded_tet_class::BOX_BOUNDARY_EIGHTH);
-        }
-        else
-          emit(cc, g, a, b, Graded_tet_class::BOX_BOUNDARY_QUARTER);
-      }
+      emit_face_edges(cc, g, fc, Graded_tet_class::BOX_BOUNDARY_QUARTER, Graded_tet_class::BOX_BOUNDARY_EIGHTH);
       return;
     }
 
@@ -289,20 +297,8 @@ private:
     {
       if(!side)
         return; // emitted by the other leaf
-      const Int3 cn = centre(std::uint32_t(n));
-      for(int e = 0; e < 4; ++e)
-      {
-        const Int3& a = fc[e];
-        const Int3& b = fc[(e + 1) % 4];
-        const Int3 m = mid(a, b);
-        if(has_node(m))
-        {
-          emit(cc, cn, a, m, Graded_tet_class::EDGE_MIDPOINT_HALF);
-          emit(cc, cn, m, b, Graded_tet_class::EDGE_MIDPOINT_HALF);
-        }
-        else
-          emit(cc, cn, a, b, Graded_tet_class::REGULAR);
-      }
+      emit_face_edges(cc, centre(std::uint32_t(n)), fc, Graded_tet_class::REGULAR,
+                      Graded_tet_class::EDGE_MIDPOINT_HALF);
       return;
     }
 
