@@ -392,6 +392,7 @@ void write_report(const Result& r, const Options& o, Pending_file& report)
   field("min_dihedral_deg", json_number(r.dihedral.min));
   field("max_dihedral_deg", json_number(r.dihedral.max));
   field("certified_min_dihedral_deg", json_number(r.stats.certified_min_dihedral_deg));
+  field("sampled_min_dihedral_deg", json_number(r.stats.sampled_min_dihedral_deg));
   os << "  \"timings_s\": {";
   for(std::size_t i = 0; i < r.timings.size(); ++i)
     os << (i ? ", " : "") << json_string(r.timings[i].first) << ": " << json_number(r.timings[i].second);
@@ -411,7 +412,8 @@ void print_summary(const Result& r, const Options& o)
             << "Steiner points   " << r.stats.steiner_points << "\n"
             << "result           " << r.vertices << " vertices, " << r.tets << " tetrahedra\n"
             << "dihedral angles  min " << r.dihedral.min << " deg (certified bound " << r.stats.certified_min_dihedral_deg
-            << " deg), max " << r.dihedral.max << " deg\n"
+            << " deg, certificate's sampled minimum " << r.stats.sampled_min_dihedral_deg << " deg), max "
+            << r.dihedral.max << " deg\n"
             << "time (s)\n" << std::setprecision(3);
   for(const auto& t : r.timings)
     std::cout << "  " << std::left << std::setw(15) << t.first << std::right << t.second << "\n";

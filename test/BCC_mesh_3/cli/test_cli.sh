@@ -27,7 +27,7 @@ fail() {
 
 # ------------------------------------------------------------------------------------------------ success
 
-report_keys=(vertices tets min_dihedral_deg max_dihedral_deg timings_s certified_min_dihedral_deg input lambda
+report_keys=(vertices tets min_dihedral_deg max_dihedral_deg timings_s certified_min_dihedral_deg sampled_min_dihedral_deg input lambda
              max_depth domain lattice_nodes lattice_tets cut_edges snapped_nodes steiner_points)
 
 check_report() {
