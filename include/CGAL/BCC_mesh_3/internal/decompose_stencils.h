@@ -17,6 +17,7 @@
 #include <CGAL/BCC_mesh_3/internal/dihedral_angles.h>
 #include <CGAL/BCC_mesh_3/internal/stencil_table.h>
 
+#include <CGAL/assertions.h>
 #include <CGAL/enum.h>
 
 #include <array>
@@ -108,8 +109,11 @@ inline Chosen_decomposition choose_decomposition(const stencil::Stencil& st, std
       best_free_score = score;
     }
   }
+  // Every cut pattern has an admissible cone on each side: a 1+3 prism's face diagonals follow a total
+  // order and are never cyclic, and the Steiner fan's centre is admissible for both sides of a 2+2.
   if(best_free_score < steiner_threshold_deg && steiner_score > best_free_score)
     return steiner;
+  CGAL_assertion(best_free.inside != nullptr && best_free.outside != nullptr);
   return best_free;
 }
 
