@@ -21,19 +21,12 @@ else()
 endif()
 
 # bcc_mesh_3_add_benchmark(<target> <source> [TBB] [EXCLUDE_FROM_ALL])
-#   Adds the program <target> from <source> (relative to this folder) if that file exists. TBB links
+#   Adds the program <target> from <source> (relative to this folder). TBB links
 #   ${BCC_MESH_3_TBB_TARGET}; EXCLUDE_FROM_ALL keeps a heavy program (e.g. one that includes make_mesh_3.h:
 #   ~66 s and 3.8 GB per translation unit) out of the default build that scripts/test.sh and CI run.
 #   Programs see the macros BCC_DEFAULT_DATA_DIR (meshes/*.off folder) and BCC_DEFAULT_SURFACE.
 function(bcc_mesh_3_add_benchmark target source)
   cmake_parse_arguments(PARSE_ARGV 2 _bcc "TBB;EXCLUDE_FROM_ALL" "" "")
-  if(NOT IS_ABSOLUTE "${source}")
-    set(source "${CMAKE_CURRENT_SOURCE_DIR}/${source}")
-  endif()
-  if(NOT EXISTS "${source}")
-    message(STATUS "NOTICE: ${source} does not exist yet; target ${target} will not be compiled.")
-    return()
-  endif()
   if(_bcc_EXCLUDE_FROM_ALL)
     add_executable(${target} EXCLUDE_FROM_ALL "${source}")
   else()

@@ -12,8 +12,7 @@ include("${CMAKE_CURRENT_SOURCE_DIR}/../../cmake/BCC_mesh_3_package.cmake")
 # input (a torus with a varying tube radius, made by make_default_surface.cpp).
 
 # bcc_mesh_3_add_example(<target> [<source>])
-#   Adds the program <target> built from <source> (default: <target>.cpp) if that file exists, so that the
-#   configuration works before someone has written it. Every example sees the macro BCC_DEFAULT_SURFACE (absolute
+#   Adds the program <target> built from <source> (default: <target>.cpp). Every example sees the macro BCC_DEFAULT_SURFACE (absolute
 #   path of the bundled default input) and CGAL_DATA_DIR (through CGAL::Data, for CGAL::data_file_path()).
 #   Name targets with the bcc_mesh_3 prefix: target names are global in a CGAL-wide build.
 function(bcc_mesh_3_add_example target)
@@ -21,13 +20,6 @@ function(bcc_mesh_3_add_example target)
     set(source "${ARGV1}")
   else()
     set(source "${target}.cpp")
-  endif()
-  if(NOT IS_ABSOLUTE "${source}")
-    set(source "${CMAKE_CURRENT_SOURCE_DIR}/${source}")
-  endif()
-  if(NOT EXISTS "${source}")
-    message(STATUS "NOTICE: ${source} does not exist yet; target ${target} will not be compiled.")
-    return()
   endif()
   add_executable(${target} "${source}")
   target_link_libraries(${target} PRIVATE CGAL::BCC_mesh_3 CGAL::CGAL CGAL::Data)

@@ -141,19 +141,28 @@ Mesh box(const std::array<double, 3>& lo, const std::array<double, 3>& hi, int m
   return mesh_from_triangles(triangles);
 }
 
+// The faces of a triangle mesh as point triples.
+std::vector<std::array<Point, 3> > triangles_of(const Mesh& m)
+{
+  std::vector<std::array<Point, 3> > triangles;
+  for(auto f : faces(m))
+  {
+    std::array<Point, 3> t;
+    int i = 0;
+    for(auto v : vertices_around_face(halfedge(f, m), m))
+      t[i++] = m.point(v);
+    triangles.push_back(t);
+  }
+  return triangles;
+}
+
 // The box [0, L]^3 with the cubic cavity [L/2 - r, L/2 + r]^3 (both boxes' faces split m x m).
 Mesh box_with_cavity(double L, double r, int m)
 {
-  std::vector<std::array<Point, 3> > triangles;
-  for(const Mesh& b : {box({0, 0, 0}, {L, L, L}, m), box({L / 2 - r, L / 2 - r, L / 2 - r}, {L / 2 + r, L / 2 + r, L / 2 + r}, m)})
-    for(auto f : faces(b))
-    {
-      std::array<Point, 3> t;
-      int i = 0;
-      for(auto v : vertices_around_face(halfedge(f, b), b))
-        t[i++] = b.point(v);
-      triangles.push_back(t);
-    }
+  std::vector<std::array<Point, 3> > triangles = triangles_of(box({0, 0, 0}, {L, L, L}, m));
+  const std::vector<std::array<Point, 3> > cavity =
+    triangles_of(box({L / 2 - r, L / 2 - r, L / 2 - r}, {L / 2 + r, L / 2 + r, L / 2 + r}, m));
+  triangles.insert(triangles.end(), cavity.begin(), cavity.end());
   return mesh_from_triangles(triangles);
 }
 
@@ -442,16 +451,7 @@ INSTANTIATE_TEST_SUITE_P(BCC_pipeline, Degenerate,
 // from the outside end, and the cell edges (0, y, z)-(1, y, z) at x0 from their outside end.
 Mesh box_with_face_at(double x0)
 {
-  std::vector<std::array<Point, 3> > triangles;
-  const Mesh b = box({x0, 0, 0}, {14, 14, 14}, 1);
-  for(auto f : faces(b))
-  {
-    std::array<Point, 3> t;
-    int i = 0;
-    for(auto v : vertices_around_face(halfedge(f, b), b))
-      t[i++] = b.point(v);
-    triangles.push_back(t);
-  }
+  std::vector<std::array<Point, 3> > triangles = triangles_of(box({x0, 0, 0}, {14, 14, 14}, 1));
   const Point p(0, 6.6, 6.6), q(0.1, 6.6, 6.6), r(0.1, 6.8, 6.6), s(0.1, 6.6, 6.8);
   triangles.push_back({p, q, r});
   triangles.push_back({p, r, s});
