@@ -9,7 +9,8 @@
 //              [--report FILE.json] [--quiet]
 //
 // Meshes INPUT (.off, .obj, .stl or .ply; the bundled default surface when omitted) with
-// CGAL::make_bcc_mesh_3(), prints what it did and writes OUT (.mesh: Medit, .vtu: VTK) and the JSON report.
+// CGAL::BCC_mesh_3::make_tetrahedron_soup(), prints what it did and writes OUT (.mesh: Medit, .vtu: VTK; only the
+// tetrahedra of the domain and the vertices they use) and the JSON report.
 // Users script against the flags, the report keys and the error line
 //   bcc_mesh_3: error: <file>: <problem>
 // (exit 1 for input and processing errors, 2 for usage errors, followed by a usage line). A failed run leaves
@@ -19,14 +20,11 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/make_bcc_mesh_3.h>
 #include <CGAL/BCC_mesh_3/mesh_quality.h>
+#include <CGAL/BCC_mesh_3/IO/write_tetrahedron_soup.h>
 
-#include <CGAL/IO/File_medit.h>
-#include <CGAL/IO/output_to_vtu.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Real_timer.h>
 #include <CGAL/exceptions.h>
-
-#include <boost/unordered_set.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -57,7 +55,7 @@ typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 // would reach exact arithmetic (GMP aborts on it) before it could be rejected.
 typedef CGAL::Simple_cartesian<double>::Point_3 Raw_point;
 typedef std::vector<std::vector<std::size_t> > Polygons;
-typedef BCC::Default_c3t3<K> C3T3;
+typedef BCC::Tetrahedron_soup<K::Point_3> Soup;
 typedef std::vector<std::pair<std::string, double> > Timings;
 
 const char* const usage_line =
@@ -274,7 +272,7 @@ public:
     std::error_code ec;
     if(fs::is_directory(final_, ec))
       throw Cli_error(name, "is a directory");
-    os_.open(temp_, std::ios::out | std::ios::binary); // binary: output_to_vtu appends raw data
+    os_.open(temp_, std::ios::out | std::ios::binary); // binary: write_vtu appends raw data
     if(!os_)
       throw Cli_error(name, "cannot create a file in its directory: " + std::string(std::strerror(errno)));
   }
@@ -309,14 +307,15 @@ public:
   void keep() { kept_ = true; }
 };
 
-void write_mesh(const C3T3& c3t3, Pending_file& out)
+// Only the tetrahedra with a nonzero subdomain index and the vertices they use are written. The tetrahedra keep
+// their subdomain indices (1 inside, 2 outside); in a .mesh, each boundary triangle is written once, with a patch
+// label for its pair of subdomain indices (see write_tetrahedron_soup.h).
+void write_mesh(const Soup& soup, Pending_file& out)
 {
-  if(lowercase_extension(out.name) == ".vtu")
-    CGAL::IO::output_to_vtu(out.stream(), c3t3);
-  else
-    // No rebinding: the tetrahedra keep their subdomain indices (1 inside, 2 outside); with patches shown, each
-    // facet of the complex is written once, with a patch label distinct from the cell labels.
-    CGAL::IO::output_to_medit(out.stream(), c3t3, /*rebind=*/false, /*show_patches=*/true);
+  const bool written = lowercase_extension(out.name) == ".vtu" ? BCC::IO::write_vtu(out.stream(), soup)
+                                                               : BCC::IO::write_medit(out.stream(), soup);
+  if(!written)
+    throw Cli_error(out.name, "write failed");
   out.close();
 }
 
@@ -333,15 +332,27 @@ struct Result
   double total_s = 0;
 };
 
-// The result counts only what is in the complex: the triangulation also holds the subdomain-0 cells that fill the
-// lattice box, and the writers still list all its vertices.
-std::size_t vertices_in_complex(const C3T3& c3t3)
+// The result counts only what is in the domain: the soup also holds the subdomain-0 tetrahedra that fill the
+// lattice box, and their vertices. These are the counts of the written files.
+std::size_t tets_in_domain(const Soup& soup)
 {
-  boost::unordered_set<C3T3::Vertex_handle> used;
-  for(auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c)
-    for(int i = 0; i < 4; ++i)
-      used.insert(c->vertex(i));
-  return used.size();
+  return soup.subdomain_indices.size() -
+         std::size_t(std::count(soup.subdomain_indices.begin(), soup.subdomain_indices.end(), 0));
+}
+
+std::size_t vertices_in_domain(const Soup& soup)
+{
+  std::vector<char> used(soup.points.size(), 0);
+  std::size_t n = 0;
+  for(std::size_t t = 0; t < soup.tetrahedra.size() && t < soup.subdomain_indices.size(); ++t)
+    if(soup.subdomain_indices[t] != 0)
+      for(std::size_t v : soup.tetrahedra[t])
+        if(v < used.size() && !used[v])
+        {
+          used[v] = 1;
+          ++n;
+        }
+  return n;
 }
 
 // Shortest text that reads back as the same double; JSON has no NaN or infinity.
@@ -453,7 +464,7 @@ void run(const Options& o, std::string& subject)
   r.input_polygons = in.polygons.size();
   r.timings.emplace_back("read", lap(timer));
 
-  const C3T3 c3t3 = CGAL::make_bcc_mesh_3(
+  const Soup soup = BCC::make_tetrahedron_soup(
     in.points, in.polygons,
     CGAL::parameters::lambda(o.lambda).max_depth(o.max_depth).domain(o.domain).statistics(&r.stats));
   // The library times its stages from the oracle on; what comes before (soup repair, orientation, conversion to a
@@ -464,15 +475,15 @@ void run(const Options& o, std::string& subject)
   r.timings.emplace_back("surface", (std::max)(0., lap(timer) - stages_s));
   r.timings.insert(r.timings.end(), r.stats.timings_s.begin(), r.stats.timings_s.end());
 
-  r.tets = c3t3.number_of_cells_in_complex();
-  r.vertices = vertices_in_complex(c3t3);
-  r.dihedral = BCC::dihedral_statistics(c3t3);
+  r.tets = tets_in_domain(soup);
+  r.vertices = vertices_in_domain(soup);
+  r.dihedral = BCC::dihedral_statistics(soup);
   r.timings.emplace_back("quality", lap(timer));
 
   if(out)
   {
     subject = out->name;
-    write_mesh(c3t3, *out);
+    write_mesh(soup, *out);
     r.timings.emplace_back("write", lap(timer));
   }
   r.total_s = total.time();

@@ -43,10 +43,12 @@ assert isinstance(report["timings_s"], dict) and report["timings_s"], "timings_s
 assert report["max_depth"] == 4 and report["domain"] == "inside", "settings not reported as given"
 assert report["tets"] > 0 and report["vertices"] > 0, "empty result"
 assert 0 < report["min_dihedral_deg"] <= report["max_dihedral_deg"] < 180, "dihedral angles out of range"
-# The .mesh file holds exactly the tetrahedra the report counts.
+# The .mesh file holds exactly the tetrahedra and vertices the report counts.
 text = open(mesh).read()
 count = int(re.search(r"^Tetrahedra\s+(\d+)", text, re.M).group(1))
 assert count == report["tets"], "report says %d tets, %s has %d" % (report["tets"], mesh, count)
+count = int(re.search(r"^Vertices\s+(\d+)", text, re.M).group(1))
+assert count == report["vertices"], "report says %d vertices, %s has %d" % (report["vertices"], mesh, count)
 EOF
   else
     echo "NOTE: python3 not found; only grepping the report keys"
