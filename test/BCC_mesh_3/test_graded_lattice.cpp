@@ -486,11 +486,8 @@ void run_mesh(const std::string& name, const std::string& path, int depth, bool 
 {
   CGAL::Bbox_3 bbox;
   const std::vector<Triangle> tris = read_triangles(path, bbox);
-  if(tris.empty())
-  {
-    std::cout << "[graded] " << path << " unreadable: skipped" << std::endl;
-    GTEST_SKIP();
-  }
+  // scripts/setup.sh installs the meshes: a missing one is a failure, not a reason to skip.
+  ASSERT_FALSE(tris.empty()) << name << ": " << path << " is missing or unreadable";
   I::Octree_settings s;
   s.max_depth = depth;
   I::Bcc_octree t;
