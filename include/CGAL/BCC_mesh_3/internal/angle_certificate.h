@@ -288,8 +288,6 @@ struct Tet_quantities
   std::array<I, 4> normal_sq; // squared norms of the face normals (twice the areas)
 };
 
-static const int tet_edge_faces[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0, 1}};
-
 // The same formula as dihedral_angles_deg: angle between face normals.
 inline Tet_quantities tet_quantities(const DVec& p0, const DVec& p1, const DVec& p2, const DVec& p3)
 {
@@ -299,7 +297,6 @@ inline Tet_quantities tet_quantities(const DVec& p0, const DVec& p1, const DVec&
   q.volume = ddot(dcross(e01, e02), e03);
   const std::array<DVec, 4> n = {dcross(e12, e13), dcross(e02, e03), dcross(e01, e03), dcross(e01, e02)};
   const std::array<const DVec*, 6> edges = {&e01, &e02, &e03, &e12, &e13, &e23};
-  static const double orientation[4] = {1., -1., 1., -1.};
   for(int f = 0; f < 4; ++f)
     q.normal_sq[f] = ddot(n[f], n[f]).v;
   for(int e = 0; e < 6; ++e)
@@ -307,7 +304,7 @@ inline Tet_quantities tet_quantities(const DVec& p0, const DVec& p1, const DVec&
     q.edge_sq[e] = ddot(*edges[e], *edges[e]).v;
     const int k = tet_edge_faces[e][0], l = tet_edge_faces[e][1];
     const D nn = ddot(n[k], n[k]) * ddot(n[l], n[l]);
-    const D dot = -(orientation[k] * orientation[l]) * ddot(n[k], n[l]);
+    const D dot = -(face_normal_sign[k] * face_normal_sign[l]) * ddot(n[k], n[l]);
     // cosine = dot / sqrt(nn), differentiated by hand: d(a / sqrt(b)) = da / sqrt(b) - a db / (2 b sqrt(b))
     D c;
     if(nn.v.inf() > 0)

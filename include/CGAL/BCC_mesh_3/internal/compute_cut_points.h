@@ -52,10 +52,9 @@ template <class Oracle>
 void compute_cut_points(const Bcc_lattice& lattice, const std::vector<std::int8_t>& signs,
                         const Oracle& oracle, Cut_points& cuts)
 {
-  static const int edge_ends[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
   cuts.keys.clear();
   for(const std::array<Node_id, 4>& t : lattice.tets)
-    for(const auto& e : edge_ends)
+    for(const auto& e : tet_edge_ends)
       if(signs[t[e[0]]] * signs[t[e[1]]] < 0)
         cuts.keys.push_back(Cut_points::key(t[e[0]], t[e[1]]));
   std::sort(cuts.keys.begin(), cuts.keys.end());

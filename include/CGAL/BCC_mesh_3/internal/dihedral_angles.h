@@ -6,6 +6,8 @@
 #ifndef CGAL_BCC_MESH_3_INTERNAL_DIHEDRAL_ANGLES_H
 #define CGAL_BCC_MESH_3_INTERNAL_DIHEDRAL_ANGLES_H
 
+#include <CGAL/BCC_mesh_3/internal/types.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -20,6 +22,12 @@ namespace internal {
 // reports, so that all three measure the same number. Plain double: it ranks and reports shapes and
 // never decides topology. A tetrahedron that is flat or inverted gets all angles 0 (its signed volume
 // is not positive), so that "min angle > 0" means "valid".
+// The two faces (named by their opposite corner) sharing each edge of tet_edge_ends.
+constexpr int tet_edge_faces[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0, 1}};
+// Face k's normal as computed below, n_0 = e12 x e13, n_1 = e02 x e03, n_2 = e01 x e03, n_3 = e01 x e02, times this
+// sign points the same way (inward or outward) for every face of a positively oriented tetrahedron.
+constexpr double face_normal_sign[4] = {1., -1., 1., -1.};
+
 template <class Coord3>
 std::array<double, 6> dihedral_angles_deg(const Coord3& p0, const Coord3& p1,
                                           const Coord3& p2, const Coord3& p3)
@@ -41,17 +49,13 @@ std::array<double, 6> dihedral_angles_deg(const Coord3& p0, const Coord3& p1,
 
   // Outward-agnostic face normals n_i of the face opposite vertex i.
   const std::array<V, 4> n = {cross(e12, e13), cross(e02, e03), cross(e01, e03), cross(e01, e02)};
-  // Edge (i,j) is shared by the faces opposite k and l, {i,j,k,l} = {0,1,2,3}.
-  static const int opposite[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0, 1}};
-  // Normals as computed point inward for faces 0 and 2 and outward for 1 and 3 (or the reverse);
-  // the interior angle between faces k and l is pi minus the angle between outward normals.
-  static const double orientation[4] = {1., -1., 1., -1.};
+  // The interior angle between faces k and l is pi minus the angle between consistently signed normals.
   for(int e = 0; e < 6; ++e)
   {
-    const int k = opposite[e][0], l = opposite[e][1];
+    const int k = tet_edge_faces[e][0], l = tet_edge_faces[e][1];
     const V& a = n[k];
     const V& b = n[l];
-    const double s = orientation[k] * orientation[l];
+    const double s = face_normal_sign[k] * face_normal_sign[l];
     const V c = cross(a, b);
     const double sin_part = std::sqrt(dot(c, c));
     const double cos_part = -s * dot(a, b);

@@ -21,6 +21,8 @@
 // admissible cones is taken, and which triangulation of the cut quad, is decided on geometry by
 // decompose_stencils.h.
 
+#include <CGAL/BCC_mesh_3/internal/types.h>
+
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -40,7 +42,7 @@ using Local_triangle = std::array<Local_id, 3>;
 
 constexpr int number_of_local_vertices = 11;
 constexpr Local_id steiner_vertex = 10;
-constexpr int edge_ends[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+inline constexpr const auto& edge_ends = tet_edge_ends;
 // Face k is opposite corner k, listed so that the tetrahedron's interior is on its positive side:
 // (face, apex inside) is a positively oriented tetrahedron.
 constexpr int inward_faces[4][3] = {{1, 3, 2}, {0, 2, 3}, {0, 3, 1}, {0, 1, 2}};

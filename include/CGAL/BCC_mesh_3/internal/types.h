@@ -17,6 +17,9 @@ namespace internal {
 using Coord3 = std::array<double, 3>;
 using Node_id = std::uint32_t;
 
+// The six edges of a tetrahedron (v0 v1 v2 v3), in the order every stage and the certificate use.
+constexpr int tet_edge_ends[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+
 } // namespace internal
 } // namespace BCC_mesh_3
 } // namespace CGAL
