@@ -20,6 +20,7 @@ PACKAGES=(
   libboost-dev libgmp-dev libmpfr-dev
   libgtest-dev libtbb-dev libeigen3-dev
   tetgen libtet1.5-dev
+  python3
 )
 
 # ---------------------------------------------------------------------------------------------------- packages

@@ -1,4 +1,4 @@
-# Benchmarks of BCC_mesh_3, split by question: Performance/, Quality/, Robustness/, Certificate/.
+# Benchmarks of BCC_mesh_3, split by question: Performance/, Quality/, Robustness/, Certificate/, Comparison/.
 # Configures alone (`cmake -S benchmark/BCC_mesh_3 -B build-bench`) or from the top-level CMakeLists.txt.
 
 cmake_minimum_required(VERSION 3.16)
@@ -43,3 +43,10 @@ endfunction()
 
 # Certificate/: checks the stencil table's dihedral-angle bound (includes exactly the header the mesher uses).
 bcc_mesh_3_add_benchmark(bcc_angle_bound Certificate/bcc_angle_bound.cpp)
+
+# Comparison/: BCC_mesh_3 against CGAL Mesh_3 and TetGen (run_comparison.sh). Off by default: mesh_3_runner costs
+# ~66 s and 3.8 GB to compile, which CI does not need.
+option(BCC_BUILD_COMPARISON "Build the comparison runners (Mesh_3, TetGen)" OFF)
+if(BCC_BUILD_COMPARISON)
+  add_subdirectory(Comparison)
+endif()
