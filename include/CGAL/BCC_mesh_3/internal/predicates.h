@@ -71,21 +71,29 @@ struct Crossing_parameter
   }
 };
 
-// A crossing at the middle of the segment, for oracles whose signs are not backed by a triangle
-// the segment crosses: the plane through the midpoint orthogonal to the dominant axis of pq.
-inline Crossing_parameter midpoint_crossing(const Coord3& p, const Coord3& q)
+// A crossing for oracles whose signs are not backed by a triangle the segment crosses: the plane
+// through `m` (a point of the segment) orthogonal to the dominant axis of pq. When m does not lie
+// strictly between p and q along that axis (after rounding), the segment's midpoint is used instead.
+inline Crossing_parameter axis_plane_crossing(const Coord3& p, const Coord3& q, Coord3 m)
 {
-  const Coord3 m{(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2};
   int axis = 0;
   for(int i = 1; i < 3; ++i)
     if(std::abs(q[i] - p[i]) > std::abs(q[axis] - p[axis]))
       axis = i;
+  if(!((p[axis] < m[axis] && m[axis] < q[axis]) || (q[axis] < m[axis] && m[axis] < p[axis])))
+    m = {(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2};
   // Offsets of the edge's length keep the plane non-degenerate at any coordinate scale.
   const double length = std::abs(q[axis] - p[axis]);
   Coord3 u = m, v = m;
   u[(axis + 1) % 3] += length;
   v[(axis + 2) % 3] += length;
   return Crossing_parameter(p, q, {m, u, v});
+}
+
+// The plane through the middle of the segment orthogonal to its dominant axis.
+inline Crossing_parameter midpoint_crossing(const Coord3& p, const Coord3& q)
+{
+  return axis_plane_crossing(p, q, {(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2});
 }
 
 // Sign of (1 - lambda) * a - lambda * b, i.e. compares the position measured from the inside end
