@@ -8,7 +8,9 @@
 
 #include <CGAL/BCC_mesh_3/Tetrahedron_soup.h>
 #include <CGAL/BCC_mesh_3/internal/build_c3t3.h>
+#include <CGAL/BCC_mesh_3/internal/coord3_operations.h>
 #include <CGAL/BCC_mesh_3/internal/dihedral_angles.h>
+#include <CGAL/BCC_mesh_3/internal/soup_boundary_faces.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -16,7 +18,7 @@
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
-#include <CGAL/Polygon_mesh_processing/distance.h>
+#include <CGAL/Random.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/number_utils.h>
 
@@ -98,26 +100,12 @@ struct Hausdorff_distances
 
   /// returns the relative symmetric approximate Hausdorff distance, the larger of both maxima.
   double symmetric_max() const { return (std::max)(mesh_to_input_max, input_to_mesh_max); }
+  /// returns the relative two-sided mean distance, the mean of both means.
+  double symmetric_mean() const { return 0.5 * (mesh_to_input_mean + input_to_mesh_mean); }
 };
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {
-
-typedef std::array<double, 3> Coord3;
-
-template <class Point_3>
-Coord3 to_coord3(const Point_3& p)
-{
-  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-}
-
-inline Coord3 sub3(const Coord3& a, const Coord3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline Coord3 cross3(const Coord3& a, const Coord3& b)
-{
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-inline double dot3(const Coord3& a, const Coord3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline double norm3(const Coord3& a) { return std::sqrt(dot3(a, a)); }
 
 // signed volume (positive for a positively oriented tetrahedron), plain double
 inline double signed_volume(const Coord3& p0, const Coord3& p1, const Coord3& p2, const Coord3& p3)
@@ -223,35 +211,45 @@ public:
   }
 };
 
-// Boundary facets of a soup, as (tetrahedron, face) ids 4t+k, taken from the tetrahedron with the
-// larger label (so from a measured one). With `interior_only`, facets on the box hull are left out.
-// Empty if the faces cannot be matched (an invalid soup).
-template <class Point_3>
-std::vector<Face_id> soup_boundary_faces(const Tetrahedron_soup<Point_3>& soup, const bool interior_only)
+// `n` points uniformly distributed with respect to area on the triangles, drawn from one CGAL::Random
+// seeded with `seed`. (PMP::sample_triangle_soup() seeds only the choice of the triangle: the point in
+// it comes from CGAL's default generator, so its samples change from run to run.)
+template <class Point>
+std::vector<Point> area_uniform_samples(const std::vector<Point>& points,
+                                        const std::vector<std::array<std::size_t, 3> >& triangles, const std::size_t n,
+                                        const unsigned int seed)
 {
-  std::vector<Face_id> result;
-  if(soup.subdomain_indices.size() != soup.tetrahedra.size())
-    return result;
-  Face_matching matching;
-  std::size_t bad_tet;
-  if(matching.run(soup.points.size(), soup.tetrahedra, bad_tet) != Face_matching_error::NONE)
-    return result;
-  const std::vector<int>& label = soup.subdomain_indices;
-  for(Face_id f = 0; f < matching.opposite.size(); ++f)
+  std::vector<double> cumulated_area;
+  cumulated_area.reserve(triangles.size());
+  double total = 0;
+  for(const std::array<std::size_t, 3>& t : triangles)
   {
-    const Face_id g = matching.opposite[f];
-    if(g == no_face && interior_only)
-      continue;
-    const int a = label[f / 4];
-    const int b = (g == no_face) ? 0 : label[g / 4];
-    if(a > b)
-      result.push_back(f);
+    const Coord3 a = to_coord3(points[t[0]]);
+    total += 0.5 * norm3(cross3(sub3(to_coord3(points[t[1]]), a), sub3(to_coord3(points[t[2]]), a)));
+    cumulated_area.push_back(total);
   }
-  return result;
+  std::vector<Point> samples;
+  if(!(total > 0))
+    return samples;
+  samples.reserve(n);
+  CGAL::Random random(seed);
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const std::size_t f = std::size_t(std::upper_bound(cumulated_area.begin(), cumulated_area.end() - 1,
+                                                       random.get_double(0, total)) - cumulated_area.begin());
+    double u = random.get_double(), v = random.get_double();
+    if(u + v > 1)
+    {
+      u = 1 - u;
+      v = 1 - v;
+    }
+    const Coord3 a = to_coord3(points[triangles[f][0]]), b = to_coord3(points[triangles[f][1]]),
+                 c = to_coord3(points[triangles[f][2]]);
+    const Coord3 p = add3(a, add3(scale3(u, sub3(b, a)), scale3(v, sub3(c, a))));
+    samples.emplace_back(p[0], p[1], p[2]);
+  }
+  return samples;
 }
-
-// Vertex i (0..2) of face k of a tetrahedron, in outward order.
-inline int face_vertex(const int k, const int i) { return outward_face_vertices[k][i]; }
 
 template <class K>
 Hausdorff_distances hausdorff_from_triangles(const std::vector<typename K::Point_3>& mesh_points,
@@ -260,7 +258,6 @@ Hausdorff_distances hausdorff_from_triangles(const std::vector<typename K::Point
                                              const std::vector<std::array<std::size_t, 3> >& input_triangles,
                                              const std::size_t number_of_samples, const unsigned int seed)
 {
-  namespace PMP = CGAL::Polygon_mesh_processing;
   typedef typename K::Point_3 Point;
   typedef typename K::Triangle_3 Triangle;
   typedef typename std::vector<Triangle>::const_iterator Iterator;
@@ -284,11 +281,7 @@ Hausdorff_distances hausdorff_from_triangles(const std::vector<typename K::Point
   // one direction: random samples of (points, triangles) and its vertices, distances to `tree`
   auto one_side = [&](const std::vector<Point>& points, const std::vector<std::array<std::size_t, 3> >& triangles,
                       const Tree& tree, double& max_d, double& mean_d, std::size_t& n_samples) {
-    std::vector<Point> samples;
-    PMP::sample_triangle_soup(points, triangles, std::back_inserter(samples),
-                              CGAL::parameters::number_of_points_on_faces(number_of_samples)
-                                .do_sample_vertices(false)
-                                .random_seed(seed));
+    const std::vector<Point> samples = area_uniform_samples(points, triangles, number_of_samples, seed);
     double sum = 0, mx = 0;
     for(const Point& p : samples)
     {
@@ -468,8 +461,8 @@ double volume(const Tetrahedron_soup<Point_3>& soup, const int index)
 /// The mesh surface is the set of triangles between two tetrahedra with different subdomain indices, the
 /// hull of the lattice box left out: the facets between index 1 and 0 for an interior mesh, between 2 and
 /// 0 for an exterior mesh, between 1 and 2 when both are meshed. Each surface is sampled with
-/// `Polygon_mesh_processing::sample_triangle_soup()` (`number_of_samples` points uniformly at random
-/// with respect to area, seeded with `seed`) plus its vertices, and each sample point is measured
+/// `number_of_samples` points uniformly at random with respect to area (a `CGAL::Random` seeded with
+/// `seed`: the same surfaces give the same figures) plus its vertices, and each sample point is measured
 /// against the other surface with an `AABB_tree`. This is what `approximate_Hausdorff_distance()` does
 /// for one direction, run for both directions and also averaged. Slow compared to
 /// `quality_statistics()`: 0.5-2 s for 10^5 samples per side against a 5k-face input and the
@@ -484,8 +477,23 @@ Hausdorff_distances hausdorff_distances(const Tetrahedron_soup<Point_3>& soup, c
                                         const unsigned int seed = 0)
 {
   typedef typename internal::Triangle_mesh_kernel<TriangleMesh>::type K;
-  std::vector<typename K::Point_3> mesh_points, input_points;
-  std::vector<std::array<std::size_t, 3> > mesh_triangles, input_triangles;
+  std::vector<typename K::Point_3> input_points;
+  std::vector<std::array<std::size_t, 3> > input_triangles;
+  internal::triangle_mesh_to_soup<K>(input, input_points, input_triangles);
+  return hausdorff_distances(soup, input_points, input_triangles, number_of_samples, seed);
+}
+
+/// \ingroup PkgBCCMesh3Ref
+/// same as above, for an input given as a triangle soup: `input_triangles` index `input_points`, whose type
+/// is a point of a \cgal Kernel.
+template <class Point_3, class InputPoint>
+Hausdorff_distances hausdorff_distances(const Tetrahedron_soup<Point_3>& soup, const std::vector<InputPoint>& input_points,
+                                        const std::vector<std::array<std::size_t, 3> >& input_triangles,
+                                        const std::size_t number_of_samples = 100000, const unsigned int seed = 0)
+{
+  typedef typename CGAL::Kernel_traits<InputPoint>::Kernel K;
+  std::vector<typename K::Point_3> mesh_points;
+  std::vector<std::array<std::size_t, 3> > mesh_triangles;
   mesh_points.reserve(soup.points.size());
   for(const Point_3& p : soup.points)
     mesh_points.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
@@ -495,9 +503,62 @@ Hausdorff_distances hausdorff_distances(const Tetrahedron_soup<Point_3>& soup, c
     const int k = int(f % 4);
     mesh_triangles.push_back({T[internal::face_vertex(k, 0)], T[internal::face_vertex(k, 1)], T[internal::face_vertex(k, 2)]});
   }
-  internal::triangle_mesh_to_soup<K>(input, input_points, input_triangles);
   return internal::hausdorff_from_triangles<K>(mesh_points, mesh_triangles, input_points, input_triangles,
                                                number_of_samples, seed);
+}
+
+/// \ingroup PkgBCCMesh3Ref
+/// Every figure the command-line report, the benchmarks and the tests give for a mesh against its input:
+/// `quality_report()` computes them all, so that they all measure the same way.
+struct Quality_report
+{
+  Quality_statistics quality;     ///< dihedral angles (all and boundary tetrahedra), boundary triangle angles, radius ratios
+  double volume = 0;              ///< total volume of the tetrahedra with a nonzero subdomain index
+  double input_volume = 0;        ///< volume enclosed by the input triangles (divergence theorem; 0 if not closed and oriented)
+  Hausdorff_distances hausdorff;  ///< two-sided distances between the mesh surface and the input, relative to its bounding-box diagonal
+
+  /// returns |`volume` - `input_volume`| / `input_volume` (0 if `input_volume` is 0).
+  double relative_volume_error() const
+  {
+    return input_volume > 0 ? std::abs(volume - input_volume) / input_volume : 0.;
+  }
+};
+
+/// \ingroup PkgBCCMesh3Ref
+/// computes a `Quality_report` of `soup` against the input triangle soup (`input_triangles` index
+/// `input_points`): `quality_statistics()`, the volumes and `hausdorff_distances()` with
+/// `number_of_samples` and `seed`. For an exterior mesh (`Domain::OUTSIDE`) the volume compared with the
+/// input is not meaningful.
+template <class Point_3, class InputPoint>
+Quality_report quality_report(const Tetrahedron_soup<Point_3>& soup, const std::vector<InputPoint>& input_points,
+                              const std::vector<std::array<std::size_t, 3> >& input_triangles,
+                              const std::size_t number_of_samples = 100000, const unsigned int seed = 0)
+{
+  Quality_report r;
+  r.quality = quality_statistics(soup);
+  for(const int index : {inside_subdomain_index, outside_subdomain_index})
+    r.volume += volume(soup, index);
+  const internal::Coord3 origin{0, 0, 0};
+  for(const std::array<std::size_t, 3>& t : input_triangles)
+    r.input_volume += internal::signed_volume(origin, internal::to_coord3(input_points[t[0]]),
+                                              internal::to_coord3(input_points[t[1]]),
+                                              internal::to_coord3(input_points[t[2]]));
+  r.input_volume = (std::max)(0., r.input_volume);
+  r.hausdorff = hausdorff_distances(soup, input_points, input_triangles, number_of_samples, seed);
+  return r;
+}
+
+/// \ingroup PkgBCCMesh3Ref
+/// same as above for an input triangle mesh (see `hausdorff_distances()` for the requirements on `TriangleMesh`).
+template <class Point_3, class TriangleMesh>
+Quality_report quality_report(const Tetrahedron_soup<Point_3>& soup, const TriangleMesh& input,
+                              const std::size_t number_of_samples = 100000, const unsigned int seed = 0)
+{
+  typedef typename internal::Triangle_mesh_kernel<TriangleMesh>::type K;
+  std::vector<typename K::Point_3> input_points;
+  std::vector<std::array<std::size_t, 3> > input_triangles;
+  internal::triangle_mesh_to_soup<K>(input, input_points, input_triangles);
+  return quality_report(soup, input_points, input_triangles, number_of_samples, seed);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -203,6 +203,31 @@ public:
   }
 };
 
+// " <v_0 + 1> ... <v_{n-1} + 1>": written vertex numbers as 1-based indices
+inline void write_numbers_from_1(Text_buffer& out, const std::uint32_t* v, const int n)
+{
+  for(int i = 0; i < n; ++i)
+  {
+    out << ' ';
+    out.integer(std::uint64_t(v[i]) + 1);
+  }
+}
+
+// "<i> <x> <y> <z>" per written vertex, i from 1 (Gmsh's $Nodes, TetGen's .node)
+template <class Point_3>
+void write_numbered_vertices(Text_buffer& out, const Tetrahedron_soup<Point_3>& soup, const Written_soup& w)
+{
+  for(std::size_t i = 0; i < w.vertices.size(); ++i)
+  {
+    const Point_3& p = soup.points[w.vertices[i]];
+    out.integer(i + 1) << ' ';
+    out.real(CGAL::to_double(p.x())) << ' ';
+    out.real(CGAL::to_double(p.y())) << ' ';
+    out.real(CGAL::to_double(p.z())) << '\n';
+    out.maybe_flush();
+  }
+}
+
 template <class T>
 void write_raw_block(std::ostream& os, const std::vector<T>& data)
 {
@@ -342,6 +367,86 @@ bool write_vtu(std::ostream& os, const Tetrahedron_soup<Point_3>& soup)
   internal::write_raw_block(os, domains);
   os << "\n  </AppendedData>\n</VTKFile>\n";
   return bool(os);
+}
+
+/// \ingroup PkgBCCMesh3Ref
+/// \brief writes the tetrahedra of `soup` whose subdomain index is not 0 to `os` in the Gmsh MSH 2.2 ASCII format
+/// (`.msh`, read by gmsh and by meshio).
+///
+/// The same vertices, boundary triangles and tetrahedra as `write_medit()`, in the same order: `$Nodes`
+/// numbered from 1 in order of first use; `$Elements` holds first the boundary triangles (element type 2),
+/// then the tetrahedra (type 4, positively oriented as Gmsh expects), numbered from 1 in that order. Each
+/// element carries two tags, physical and elementary, both the patch label (triangles, see `write_medit()`)
+/// or the subdomain index (tetrahedra).
+///
+/// \returns `false`, writing nothing, when `soup` is invalid (see `write_medit()`); otherwise whether `os` is
+/// still good after writing.
+template <class Point_3>
+bool write_gmsh(std::ostream& os, const Tetrahedron_soup<Point_3>& soup)
+{
+  internal::Written_soup w;
+  std::vector<internal::Boundary_triangle> triangles;
+  if(!internal::collect_written_tetrahedra(soup, w) || !internal::boundary_triangles(w, triangles))
+    return false;
+  internal::Text_buffer out(os);
+  out << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n";
+  out.integer(w.vertices.size()) << '\n';
+  internal::write_numbered_vertices(out, soup, w);
+  out << "$EndNodes\n$Elements\n";
+  out.integer(triangles.size() + w.tets.size()) << '\n';
+  std::size_t id = 0;
+  auto element = [&](const char* type_and_tag_count, const long long tag, const std::uint32_t* v, const int n) {
+    out.integer(++id) << ' ' << type_and_tag_count << ' ';
+    out.integer(tag) << ' ';
+    out.integer(tag);
+    internal::write_numbers_from_1(out, v, n);
+    out << '\n';
+    out.maybe_flush();
+  };
+  for(const internal::Boundary_triangle& t : triangles)
+    element("2 2", t.label, t.v.data(), 3);
+  for(std::size_t t = 0; t < w.tets.size(); ++t)
+    element("4 2", w.labels[t], w.tets[t].data(), 4);
+  out << "$EndElements\n";
+  out.flush();
+  return bool(os);
+}
+
+/// \ingroup PkgBCCMesh3Ref
+/// \brief writes the tetrahedra of `soup` whose subdomain index is not 0 in TetGen's format: the vertices to
+/// `node_os` (`.node`) and the tetrahedra to `ele_os` (`.ele`).
+///
+/// The `.node` file starts with `<vertices> 3 0 0` and lists `<index> <x> <y> <z>`; the `.ele` file starts with
+/// `<tetrahedra> 4 1` and lists `<index> <v1> <v2> <v3> <v4> <subdomain index>` (the region attribute). Both
+/// number from 1; vertices and tetrahedra are those of `write_medit()`, in the same order, the tetrahedra
+/// positively oriented (the fourth corner on the positive side of the plane of the first three).
+///
+/// \returns `false`, writing nothing, when `soup` is invalid (see `write_medit()`); otherwise whether both
+/// streams are still good after writing.
+template <class Point_3>
+bool write_tetgen(std::ostream& node_os, std::ostream& ele_os, const Tetrahedron_soup<Point_3>& soup)
+{
+  internal::Written_soup w;
+  if(!internal::collect_written_tetrahedra(soup, w))
+    return false;
+  {
+    internal::Text_buffer out(node_os);
+    out.integer(w.vertices.size()) << " 3 0 0\n";
+    internal::write_numbered_vertices(out, soup, w);
+  }
+  {
+    internal::Text_buffer out(ele_os);
+    out.integer(w.tets.size()) << " 4 1\n";
+    for(std::size_t t = 0; t < w.tets.size(); ++t)
+    {
+      out.integer(t + 1);
+      internal::write_numbers_from_1(out, w.tets[t].data(), 4);
+      out << ' ';
+      out.integer(w.labels[t]) << '\n';
+      out.maybe_flush();
+    }
+  }
+  return bool(node_os) && bool(ele_os);
 }
 
 } // namespace IO

@@ -1,0 +1,440 @@
+// Copyright (c) 2026 BCC_mesh_3 developers.
+// This file is part of BCC_mesh_3, a CGAL-style package.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Author(s)     : BCC_mesh_3 developers
+
+#ifndef CGAL_BCC_MESH_3_INTERNAL_SMOOTH_BOUNDARY_H
+#define CGAL_BCC_MESH_3_INTERNAL_SMOOTH_BOUNDARY_H
+
+// Stage after the stencils: angle-safe smoothing of the domain boundary (paper section 2.3, end).
+//
+// Snapping moves the surface to lattice nodes up to lambda of an edge away, so the boundary is bumpy, and
+// the lattice misses features thinner than a cell. Each iteration
+//   1. filters the boundary triangles' normals: the area-weighted mean of the normals of the triangles
+//      sharing a vertex, each weighted by (n_f.n_g - T)^2 for n_f.n_g > T and not at all otherwise, so
+//      that a crease sharper than acos T is not rounded off (the normal filter of Sun et al. 2007, "Fast
+//      and effective feature-preserving mesh denoising", the paper's [37]);
+//   2. gives each boundary vertex a target: where it fits the filtered normals, x + mean_f n_f (n_f.(c_f - x))
+//      over its triangles f (centroid c_f), projected onto the input (closest point, AABB tree); or, for
+//      the corners of the mesh triangle nearest to an input vertex q that lies farther than a quarter edge
+//      from the mesh (a missed feature), x + (q - c) with c that nearest point;
+//   3. moves the vertex toward its target by the whole step, or 1/2, 1/4, 1/8 of it, and if none is
+//      accepted, by the step's projection onto the directions along which the smallest dihedral angle
+//      around the vertex does not decrease (numerical gradient), again halving. A move is accepted only if
+//      every tetrahedron around the vertex (all of the soup's, subdomain 0 included: the C3T3 needs them)
+//      stays positively oriented (exact predicate), the smallest dihedral angle among them does not
+//      decrease and stays at or above the certified bound, and the vertex does not end farther from the
+//      input than it was beyond a slack (half the largest vertex distance, or 0.9 of the gap a pull closes).
+// Rule 3 makes the global minimum dihedral angle non-decreasing and never below the bound. Vertices move
+// one at a time in index order with the positions as updated so far (Gauss-Seidel): the result depends
+// on the soup and the input only, not on threads or timing. Only vertices on a face between two different
+// subdomain indices move; the box hull never does. doc/BCC_mesh_3/smoothing.md has the measured effect.
+
+#include <CGAL/BCC_mesh_3/Tetrahedron_soup.h>
+#include <CGAL/BCC_mesh_3/internal/coord3_operations.h>
+#include <CGAL/BCC_mesh_3/internal/dihedral_angles.h>
+#include <CGAL/BCC_mesh_3/internal/soup_boundary_faces.h>
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/enum.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace BCC_mesh_3 {
+namespace internal {
+
+// Normals whose cosine with the filtered triangle's is at most this do not contribute (a crease of more
+// than 60 degrees is kept).
+constexpr double smoothing_normal_threshold = 0.5;
+// An input vertex farther than this times the mean boundary edge length from the mesh surface (a feature
+// the lattice missed) pulls the corners of the nearest mesh triangle toward it instead of the normal fit.
+constexpr double attraction_distance = 0.25;
+// Step of the numerical gradient of the smallest angle around a vertex, times the mean boundary edge length.
+constexpr double gradient_step = 1e-4;
+// A move may leave a vertex farther from the input than it was, up to this times the largest distance of
+// a boundary vertex from the input at the start of the iteration, no farther: the approach to a missed
+// feature may need a detour, and the mesh-to-input distance does not grow.
+constexpr double distance_slack = 0.5;
+// A vertex pulled toward a missed feature may leave the input by this times the gap it is closing, no more:
+// it then lies nearer the input than that feature lay from the mesh.
+constexpr double pull_slack = 0.9;
+
+// items of key k: items[offsets[k]] ... items[offsets[k + 1] - 1], in the order they were added
+struct Adjacency
+{
+  std::vector<std::size_t> offsets, items;
+
+  // `pairs` (key, item) with key < number_of_keys
+  Adjacency(const std::size_t number_of_keys, const std::vector<std::array<std::size_t, 2> >& pairs)
+    : offsets(number_of_keys + 1, 0), items(pairs.size())
+  {
+    for(const auto& p : pairs)
+      ++offsets[p[0] + 1];
+    for(std::size_t k = 0; k < number_of_keys; ++k)
+      offsets[k + 1] += offsets[k];
+    std::vector<std::size_t> next(offsets.begin(), offsets.end() - 1);
+    for(const auto& p : pairs)
+      items[next[p[0]]++] = p[1];
+  }
+  const std::size_t* begin(const std::size_t k) const { return items.data() + offsets[k]; }
+  const std::size_t* end(const std::size_t k) const { return items.data() + offsets[k + 1]; }
+};
+
+template <class Kernel>
+using Triangle_tree = AABB_tree<AABB_traits<Kernel, AABB_triangle_primitive<Kernel, typename std::vector<typename Kernel::Triangle_3>::const_iterator> > >;
+
+// The input surface as the smoothing sees it: closest-point queries (CGAL's AABB tree over the input
+// triangles) and the input's vertices, each once.
+template <class Kernel>
+class Input_surface
+{
+  using Triangle = typename Kernel::Triangle_3;
+  std::vector<Triangle> m_triangles;
+  Triangle_tree<Kernel> m_tree;
+  std::vector<Coord3> m_vertices;
+
+public:
+  explicit Input_surface(const std::vector<std::array<Coord3, 3> >& triangles)
+  {
+    for(const auto& t : triangles)
+    {
+      const Triangle tr(to_point(t[0]), to_point(t[1]), to_point(t[2]));
+      if(!tr.is_degenerate())
+        m_triangles.push_back(tr);
+      m_vertices.insert(m_vertices.end(), t.begin(), t.end());
+    }
+    std::sort(m_vertices.begin(), m_vertices.end());
+    m_vertices.erase(std::unique(m_vertices.begin(), m_vertices.end()), m_vertices.end());
+    m_tree.insert(m_triangles.begin(), m_triangles.end());
+    m_tree.accelerate_distance_queries();
+  }
+
+  static typename Kernel::Point_3 to_point(const Coord3& c) { return typename Kernel::Point_3(c[0], c[1], c[2]); }
+  bool empty() const { return m_triangles.empty(); }
+  const std::vector<Coord3>& vertices() const { return m_vertices; }
+  Coord3 closest_point(const Coord3& p) const { return to_coord3(m_tree.closest_point(to_point(p))); }
+  double distance(const Coord3& p) const { return std::sqrt(CGAL::to_double(m_tree.squared_distance(to_point(p)))); }
+};
+
+template <class Point_3>
+class Boundary_smoother
+{
+  using Point = Point_3;
+  using Kernel = typename Kernel_traits<Point>::Kernel;
+  using Orientation_3 = typename Kernel::Orientation_3;
+  using Triangle = typename Kernel::Triangle_3;
+
+  Tetrahedron_soup<Point>& m_soup;
+  double m_bound_deg;
+  std::vector<std::array<std::size_t, 3> > m_triangles; // boundary triangles, outward from the larger index
+  std::vector<std::size_t> m_vertices;                  // boundary vertices, increasing
+  Adjacency m_vertex_triangles, m_vertex_tets, m_triangle_neighbours;
+  double m_mean_edge_length;
+
+  static std::vector<std::array<std::size_t, 3> > boundary_triangles(const Tetrahedron_soup<Point>& soup)
+  {
+    std::vector<std::array<std::size_t, 3> > result;
+    for(const Face_id f : soup_boundary_faces(soup, true))
+    {
+      const std::array<std::size_t, 4>& T = soup.tetrahedra[f / 4];
+      const int k = int(f % 4);
+      result.push_back({T[face_vertex(k, 0)], T[face_vertex(k, 1)], T[face_vertex(k, 2)]});
+    }
+    return result;
+  }
+
+  static Adjacency vertex_triangles(const std::size_t n, const std::vector<std::array<std::size_t, 3> >& triangles)
+  {
+    std::vector<std::array<std::size_t, 2> > pairs;
+    for(std::size_t t = 0; t < triangles.size(); ++t)
+      for(std::size_t v : triangles[t])
+        pairs.push_back({v, t});
+    return Adjacency(n, pairs);
+  }
+
+  // the tetrahedra around each boundary vertex (a vertex with boundary triangles)
+  static Adjacency vertex_tets(const Tetrahedron_soup<Point>& soup, const Adjacency& vertex_triangles)
+  {
+    std::vector<std::array<std::size_t, 2> > pairs;
+    for(std::size_t t = 0; t < soup.tetrahedra.size(); ++t)
+      for(std::size_t v : soup.tetrahedra[t])
+        if(vertex_triangles.begin(v) != vertex_triangles.end(v))
+          pairs.push_back({v, t});
+    return Adjacency(soup.points.size(), pairs);
+  }
+
+  // the triangles sharing at least a vertex with each triangle (itself included), each once
+  static Adjacency triangle_neighbours(const std::vector<std::array<std::size_t, 3> >& triangles,
+                                       const Adjacency& vertex_triangles)
+  {
+    std::vector<std::array<std::size_t, 2> > pairs;
+    std::vector<std::size_t> ring;
+    for(std::size_t t = 0; t < triangles.size(); ++t)
+    {
+      ring.clear();
+      for(std::size_t v : triangles[t])
+        ring.insert(ring.end(), vertex_triangles.begin(v), vertex_triangles.end(v));
+      std::sort(ring.begin(), ring.end());
+      ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+      for(std::size_t g : ring)
+        pairs.push_back({t, g});
+    }
+    return Adjacency(triangles.size(), pairs);
+  }
+
+  Coord3 position(const std::size_t v) const { return to_coord3(m_soup.points[v]); }
+
+  // smallest dihedral angle of the tetrahedra around v with v at `x`; -1 if one is not positively oriented
+  double star_min_angle(const std::size_t v, const Coord3& x) const
+  {
+    const Point px(x[0], x[1], x[2]);
+    double result = 180;
+    for(const std::size_t* t = m_vertex_tets.begin(v); t != m_vertex_tets.end(v); ++t)
+    {
+      std::array<Point, 4> p;
+      std::array<Coord3, 4> c;
+      for(int i = 0; i < 4; ++i)
+      {
+        const std::size_t w = m_soup.tetrahedra[*t][i];
+        p[i] = (w == v) ? px : m_soup.points[w];
+        c[i] = (w == v) ? x : position(w);
+      }
+      if(Orientation_3()(p[0], p[1], p[2], p[3]) != POSITIVE)
+        return -1;
+      result = (std::min)(result, min_dihedral_angle_deg(c[0], c[1], c[2], c[3]));
+    }
+    return result;
+  }
+
+  // unit normal times twice the area (not normalized) of each boundary triangle, at the current positions
+  std::vector<Coord3> area_normals() const
+  {
+    std::vector<Coord3> n;
+    n.reserve(m_triangles.size());
+    for(const auto& t : m_triangles)
+    {
+      const Coord3 a = position(t[0]);
+      n.push_back(cross3(sub3(position(t[1]), a), sub3(position(t[2]), a)));
+    }
+    return n;
+  }
+
+  std::vector<Coord3> filtered_normals(const std::vector<Coord3>& area_normals) const
+  {
+    std::vector<Coord3> unit(area_normals.size()), filtered(area_normals.size());
+    for(std::size_t f = 0; f < unit.size(); ++f)
+    {
+      const double l = norm3(area_normals[f]);
+      unit[f] = (l > 0) ? scale3(1. / l, area_normals[f]) : Coord3{0, 0, 0};
+    }
+    for(std::size_t f = 0; f < unit.size(); ++f)
+    {
+      Coord3 sum{0, 0, 0};
+      for(const std::size_t* g = m_triangle_neighbours.begin(f); g != m_triangle_neighbours.end(f); ++g)
+      {
+        const double c = dot3(unit[f], unit[*g]) - smoothing_normal_threshold;
+        if(c > 0)
+          sum = add3(sum, scale3(c * c * norm3(area_normals[*g]), unit[*g]));
+      }
+      const double l = norm3(sum);
+      filtered[f] = (l > 0) ? scale3(1. / l, sum) : unit[f];
+    }
+    return filtered;
+  }
+
+  // The pull of the features the mesh misses: for each input vertex q farther than `min_distance` from the
+  // mesh surface, with c its nearest surface point, the corners of the triangle holding c are pulled by
+  // q - c (the translation that would bring c onto q). A corner pulled by several keeps the longest pull;
+  // `has_pull` tells which corners have one.
+  std::vector<Coord3> pulls(const std::vector<Coord3>& input_vertices, const double min_distance,
+                            std::vector<char>& has_pull) const
+  {
+    std::vector<Triangle> triangles;
+    std::vector<std::size_t> triangle_of; // boundary triangle of each non-degenerate Triangle
+    for(std::size_t f = 0; f < m_triangles.size(); ++f)
+    {
+      const auto& t = m_triangles[f];
+      const Triangle tr(m_soup.points[t[0]], m_soup.points[t[1]], m_soup.points[t[2]]);
+      if(!tr.is_degenerate())
+      {
+        triangles.push_back(tr);
+        triangle_of.push_back(f);
+      }
+    }
+    std::vector<Coord3> result(m_soup.points.size(), Coord3{0, 0, 0});
+    std::vector<double> longest(m_soup.points.size(), min_distance);
+    has_pull.assign(m_soup.points.size(), 0);
+    if(triangles.empty())
+      return result;
+    Triangle_tree<Kernel> tree(triangles.begin(), triangles.end());
+    tree.accelerate_distance_queries();
+    for(const Coord3& q : input_vertices)
+    {
+      const auto hit = tree.closest_point_and_primitive(Point(q[0], q[1], q[2]));
+      const Coord3 pull = sub3(q, to_coord3(hit.first));
+      const double d = norm3(pull);
+      if(!(d > min_distance))
+        continue;
+      for(std::size_t v : m_triangles[triangle_of[std::size_t(hit.second - triangles.begin())]])
+        if(d > longest[v])
+        {
+          longest[v] = d;
+          result[v] = pull;
+          has_pull[v] = 1;
+        }
+    }
+    return result;
+  }
+
+  // the gradient of star_min_angle at x (central differences with step h)
+  Coord3 star_min_angle_gradient(const std::size_t v, const Coord3& x, const double h) const
+  {
+    Coord3 g;
+    for(int i = 0; i < 3; ++i)
+    {
+      Coord3 plus = x, minus = x;
+      plus[std::size_t(i)] += h;
+      minus[std::size_t(i)] -= h;
+      g[std::size_t(i)] = (star_min_angle(v, plus) - star_min_angle(v, minus)) / (2 * h);
+    }
+    return g;
+  }
+
+  // Moves v by `step`, or half or a quarter or an eighth of it, if rule 3 accepts and v does not end
+  // farther from the input than max(its distance now, `slack`); returns whether it moved.
+  bool try_step(const std::size_t v, const Coord3& x, const double before, const Coord3& step,
+                const Input_surface<Kernel>& input, const double slack)
+  {
+    const double max_distance = (std::max)(input.distance(x), slack);
+    for(const double s : {1., 0.5, 0.25, 0.125})
+    {
+      const Coord3 y = add3(x, scale3(s, step));
+      const double after = star_min_angle(v, y);
+      if(after >= before && after >= m_bound_deg && input.distance(y) <= max_distance)
+      {
+        m_soup.points[v] = Point(y[0], y[1], y[2]);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // Moves v toward x + step as far as rule 3 allows. When the step itself lowers the smallest angle
+  // around v, its part along the gradient of that angle is removed: the rest still gets closer to the
+  // target (it is the step's projection onto the half-space of directions that do not lower the angle).
+  bool move(const std::size_t v, const Coord3& target, const Input_surface<Kernel>& input, const double slack)
+  {
+    const Coord3 x = position(v);
+    const Coord3 step = sub3(target, x);
+    if(!(dot3(step, step) > 0))
+      return false;
+    const double before = star_min_angle(v, x);
+    if(try_step(v, x, before, step, input, slack))
+      return true;
+    const Coord3 g = star_min_angle_gradient(v, x, gradient_step * m_mean_edge_length);
+    const double gg = dot3(g, g), gs = dot3(g, step);
+    return gg > 0 && gs < 0 && try_step(v, x, before, sub3(step, scale3(gs / gg, g)), input, slack);
+  }
+
+  // the mean length of the boundary edges (each counted once per triangle side)
+  double mean_edge_length() const
+  {
+    double sum = 0;
+    for(const auto& t : m_triangles)
+      for(int i = 0; i < 3; ++i)
+        sum += norm3(sub3(position(t[std::size_t(i)]), position(t[std::size_t((i + 1) % 3)])));
+    return m_triangles.empty() ? 0. : sum / double(3 * m_triangles.size());
+  }
+
+  // the position of v that fits the planes through its triangles' centroids with the filtered normals
+  Coord3 normal_fit(const std::size_t v, const std::vector<Coord3>& normals) const
+  {
+    const Coord3 x = position(v);
+    Coord3 shift{0, 0, 0};
+    std::size_t n = 0;
+    for(const std::size_t* f = m_vertex_triangles.begin(v); f != m_vertex_triangles.end(v); ++f, ++n)
+    {
+      const auto& t = m_triangles[*f];
+      const Coord3 c = scale3(1. / 3, add3(add3(position(t[0]), position(t[1])), position(t[2])));
+      shift = add3(shift, scale3(dot3(normals[*f], sub3(c, x)), normals[*f]));
+    }
+    return add3(x, scale3(1. / double(n), shift));
+  }
+
+  static std::vector<std::size_t> used_vertices(const std::size_t n, const std::vector<std::array<std::size_t, 3> >& triangles)
+  {
+    std::vector<char> used(n, 0);
+    for(const auto& t : triangles)
+      for(std::size_t v : t)
+        used[v] = 1;
+    std::vector<std::size_t> result;
+    for(std::size_t v = 0; v < n; ++v)
+      if(used[v])
+        result.push_back(v);
+    return result;
+  }
+
+public:
+  Boundary_smoother(Tetrahedron_soup<Point>& soup, const double bound_deg)
+    : m_soup(soup), m_bound_deg(bound_deg), m_triangles(boundary_triangles(soup)),
+      m_vertices(used_vertices(soup.points.size(), m_triangles)),
+      m_vertex_triangles(vertex_triangles(soup.points.size(), m_triangles)),
+      m_vertex_tets(vertex_tets(soup, m_vertex_triangles)),
+      m_triangle_neighbours(triangle_neighbours(m_triangles, m_vertex_triangles)),
+      m_mean_edge_length(mean_edge_length())
+  {}
+
+  const std::vector<std::size_t>& boundary_vertices() const { return m_vertices; }
+
+  // One iteration; returns the number of vertices moved.
+  std::size_t iterate(const Input_surface<Kernel>& input)
+  {
+    const std::vector<Coord3> normals = filtered_normals(area_normals());
+    double farthest = 0;
+    for(const std::size_t v : m_vertices)
+      farthest = (std::max)(farthest, input.distance(position(v)));
+    const double slack = distance_slack * farthest;
+    std::vector<char> has_pull;
+    const std::vector<Coord3> pull = pulls(input.vertices(), attraction_distance * m_mean_edge_length, has_pull);
+    std::size_t moved = 0;
+    for(const std::size_t v : m_vertices)
+    {
+      const Coord3 target = has_pull[v] ? add3(position(v), pull[v]) : input.closest_point(normal_fit(v, normals));
+      if(move(v, target, input, has_pull[v] ? pull_slack * norm3(pull[v]) : slack))
+        ++moved;
+    }
+    return moved;
+  }
+};
+
+// Runs `iterations` smoothing iterations on `soup` toward the surface of `input_triangles` (see the top of
+// this file), keeping the dihedral angles around every moved vertex at or above `bound_deg`; returns the
+// number of accepted moves.
+template <class Point_3>
+std::size_t smooth_boundary(Tetrahedron_soup<Point_3>& soup, const std::vector<std::array<Coord3, 3> >& input_triangles,
+                            const int iterations, const double bound_deg)
+{
+  const Input_surface<typename Kernel_traits<Point_3>::Kernel> input(input_triangles);
+  if(input.empty() || iterations <= 0)
+    return 0;
+  Boundary_smoother<Point_3> smoother(soup, bound_deg);
+  std::size_t moved = 0;
+  for(int i = 0; i < iterations; ++i)
+    moved += smoother.iterate(input);
+  return moved;
+}
+
+} // namespace internal
+} // namespace BCC_mesh_3
+} // namespace CGAL
+
+#endif // CGAL_BCC_MESH_3_INTERNAL_SMOOTH_BOUNDARY_H

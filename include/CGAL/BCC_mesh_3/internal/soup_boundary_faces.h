@@ -1,0 +1,56 @@
+// Copyright (c) 2026 BCC_mesh_3 developers.
+// This file is part of BCC_mesh_3, a CGAL-style package.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Author(s)     : BCC_mesh_3 developers
+
+#ifndef CGAL_BCC_MESH_3_INTERNAL_SOUP_BOUNDARY_FACES_H
+#define CGAL_BCC_MESH_3_INTERNAL_SOUP_BOUNDARY_FACES_H
+
+// The faces of a tetrahedron soup between different subdomain indices: what the quality report
+// measures and what the boundary smoothing moves.
+
+#include <CGAL/BCC_mesh_3/Tetrahedron_soup.h>
+#include <CGAL/BCC_mesh_3/internal/build_c3t3.h>
+
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace BCC_mesh_3 {
+namespace internal {
+
+// Boundary facets of a soup, as (tetrahedron, face) ids 4t+k, taken from the tetrahedron with the
+// larger label (so from a measured one). With `interior_only`, facets on the box hull are left out.
+// Empty if the faces cannot be matched (an invalid soup).
+template <class Point_3>
+std::vector<Face_id> soup_boundary_faces(const Tetrahedron_soup<Point_3>& soup, const bool interior_only)
+{
+  std::vector<Face_id> result;
+  if(soup.subdomain_indices.size() != soup.tetrahedra.size())
+    return result;
+  Face_matching matching;
+  std::size_t bad_tet;
+  if(matching.run(soup.points.size(), soup.tetrahedra, bad_tet) != Face_matching_error::NONE)
+    return result;
+  const std::vector<int>& label = soup.subdomain_indices;
+  for(Face_id f = 0; f < matching.opposite.size(); ++f)
+  {
+    const Face_id g = matching.opposite[f];
+    if(g == no_face && interior_only)
+      continue;
+    const int a = label[f / 4];
+    const int b = (g == no_face) ? 0 : label[g / 4];
+    if(a > b)
+      result.push_back(f);
+  }
+  return result;
+}
+
+// Vertex i (0..2) of face k of a tetrahedron, in outward order.
+inline int face_vertex(const int k, const int i) { return outward_face_vertices[k][i]; }
+
+} // namespace internal
+} // namespace BCC_mesh_3
+} // namespace CGAL
+
+#endif // CGAL_BCC_MESH_3_INTERNAL_SOUP_BOUNDARY_FACES_H
