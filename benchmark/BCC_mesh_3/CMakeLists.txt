@@ -44,6 +44,9 @@ endfunction()
 # Certificate/: checks the stencil table's dihedral-angle bound (includes exactly the header the mesher uses).
 bcc_mesh_3_add_benchmark(bcc_angle_bound Certificate/bcc_angle_bound.cpp)
 
+# Inside_test/: node-sign throughput of the exact oracle against the winding number oracle (bunny00, depth 7).
+bcc_mesh_3_add_benchmark(inside_test_throughput Inside_test/inside_test_throughput.cpp)
+
 # Comparison/: BCC_mesh_3 against CGAL Mesh_3 and TetGen (run_comparison.sh). Off by default: mesh_3_runner costs
 # ~66 s and 3.8 GB to compile, which CI does not need.
 option(BCC_BUILD_COMPARISON "Build the comparison runners (Mesh_3, TetGen)" OFF)
