@@ -60,6 +60,8 @@ constexpr double smoothing_normal_threshold = 0.5;
 constexpr double attraction_distance = 0.25;
 // Step of the numerical gradient of the smallest angle around a vertex, times the mean boundary edge length.
 constexpr double gradient_step = 1e-4;
+// A vertex closer to its target than this times the mean boundary edge length stays (it has converged).
+constexpr double negligible_step = 1e-3;
 // A move may leave a vertex farther from the input than it was, up to this times the largest distance of
 // a boundary vertex from the input at the start of the iteration, no farther: the approach to a missed
 // feature may need a detour, and the mesh-to-input distance does not grow.
@@ -122,7 +124,12 @@ public:
   bool empty() const { return m_triangles.empty(); }
   const std::vector<Coord3>& vertices() const { return m_vertices; }
   Coord3 closest_point(const Coord3& p) const { return to_coord3(m_tree.closest_point(to_point(p))); }
-  double distance(const Coord3& p) const { return std::sqrt(CGAL::to_double(m_tree.squared_distance(to_point(p)))); }
+  // `hint`: a point of the input near `p`, which speeds the search up
+  double distance(const Coord3& p, const Coord3& hint) const
+  {
+    return std::sqrt(CGAL::to_double(m_tree.squared_distance(to_point(p), to_point(hint))));
+  }
+  double distance(const Coord3& p) const { return distance(p, closest_point(p)); }
 };
 
 template <class Point_3>
@@ -193,8 +200,9 @@ class Boundary_smoother
 
   Coord3 position(const std::size_t v) const { return to_coord3(m_soup.points[v]); }
 
-  // smallest dihedral angle of the tetrahedra around v with v at `x`; -1 if one is not positively oriented
-  double star_min_angle(const std::size_t v, const Coord3& x) const
+  // smallest dihedral angle of the tetrahedra around v with v at `x`; -1 if one is not positively oriented.
+  // Stops at the first tetrahedron below `enough` (the value returned is then below `enough` too).
+  double star_min_angle(const std::size_t v, const Coord3& x, const double enough = -1) const
   {
     const Point px(x[0], x[1], x[2]);
     double result = 180;
@@ -211,6 +219,8 @@ class Boundary_smoother
       if(Orientation_3()(p[0], p[1], p[2], p[3]) != POSITIVE)
         return -1;
       result = (std::min)(result, min_dihedral_angle_deg(c[0], c[1], c[2], c[3]));
+      if(result < enough)
+        return result;
     }
     return result;
   }
@@ -314,12 +324,13 @@ class Boundary_smoother
   bool try_step(const std::size_t v, const Coord3& x, const double before, const Coord3& step,
                 const Input_surface<Kernel>& input, const double slack)
   {
-    const double max_distance = (std::max)(input.distance(x), slack);
+    const Coord3 near_x = input.closest_point(x);
+    const double max_distance = (std::max)(norm3(sub3(x, near_x)), slack);
+    const double needed = (std::max)(before, m_bound_deg);
     for(const double s : {1., 0.5, 0.25, 0.125})
     {
       const Coord3 y = add3(x, scale3(s, step));
-      const double after = star_min_angle(v, y);
-      if(after >= before && after >= m_bound_deg && input.distance(y) <= max_distance)
+      if(star_min_angle(v, y, needed) >= needed && input.distance(y, near_x) <= max_distance)
       {
         m_soup.points[v] = Point(y[0], y[1], y[2]);
         return true;
@@ -335,7 +346,7 @@ class Boundary_smoother
   {
     const Coord3 x = position(v);
     const Coord3 step = sub3(target, x);
-    if(!(dot3(step, step) > 0))
+    if(!(norm3(step) > negligible_step * m_mean_edge_length))
       return false;
     const double before = star_min_angle(v, x);
     if(try_step(v, x, before, step, input, slack))
