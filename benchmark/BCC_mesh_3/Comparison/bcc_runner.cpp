@@ -3,10 +3,11 @@
 //   bcc_runner INPUT [--max-depth D] [--lambda L] [--path soup|c3t3] [--metrics]
 //
 // --path soup (default): BCC_mesh_3::make_tetrahedron_soup(), the array output; c3t3: CGAL::make_bcc_mesh_3(), the
-// Mesh_complex_3_in_triangulation_3. Both are given the repaired polygon soup of the file, the overload meant for
-// any input (it orients and checks it itself). Stage times are the library's Statistics::timings_s, after the
-// shared "read", plus "other" for the rest of the call (soup repair, checks). --metrics adds the quality figures (comparison_common.h); the C3T3 path reports counts only,
-// its tetrahedra being those of the soup path.
+// Mesh_complex_3_in_triangulation_3. Both get the Surface_mesh the other runners get when it is closed, like them,
+// and otherwise the repaired polygon soup (the overload meant for any input: it checks and orients it itself).
+// Stage times are the library's Statistics::timings_s, after the shared "read", plus "other" for the rest of the
+// call (input checks). --metrics adds the quality figures (comparison_common.h); the C3T3 path reports counts
+// only, its tetrahedra being those of the soup path.
 
 #include "comparison_common.h"
 
@@ -22,26 +23,22 @@ namespace {
 
 using namespace bcc_comparison;
 
-int run(const Arguments& args)
+int run(const Arguments& args, const Input& in, Report& report)
 {
-  Input in;
-  Report report;
-  report.mesher = "BCC_mesh_3";
-  if(!load_or_report(args, in, report))
-    return 1;
   const int depth = std::stoi(args.get("--max-depth", "6"));
   const double lambda = std::stod(args.get("--lambda", "0.2"));
   const std::string path = args.get("--path", "soup");
   report.mesher += (path == "c3t3") ? " (C3T3)" : "";
   report.settings = "max_depth " + std::to_string(depth) + ", lambda " + json_number(lambda) +
-                    ", domain inside, path " + path + (path == "c3t3" ? " (make_bcc_mesh_3)" : " (make_tetrahedron_soup)");
+                    ", domain inside, " + (path == "c3t3" ? "make_bcc_mesh_3" : "make_tetrahedron_soup") + " on the " +
+                    (in.closed ? "Surface_mesh" : "polygon soup");
   CGAL::BCC_mesh_3::Statistics stats;
   const auto np = CGAL::BCC_mesh_3::parameters::max_depth(depth).lambda(lambda).statistics(&stats);
   try
   {
     if(path == "c3t3")
     {
-      const auto c3t3 = CGAL::make_bcc_mesh_3(in.points, in.polygons, np);
+      const auto c3t3 = in.closed ? CGAL::make_bcc_mesh_3(in.mesh, np) : CGAL::make_bcc_mesh_3(in.points, in.polygons, np);
       report.timer.lap("call");
       report.peak_mb = peak_rss_mb();
       report.metrics.tets = std::size_t(c3t3.number_of_cells_in_complex());
@@ -53,7 +50,8 @@ int run(const Arguments& args)
     }
     else
     {
-      const Soup soup = CGAL::BCC_mesh_3::make_tetrahedron_soup(in.points, in.polygons, np);
+      const Soup soup = in.closed ? CGAL::BCC_mesh_3::make_tetrahedron_soup(in.mesh, np)
+                                  : CGAL::BCC_mesh_3::make_tetrahedron_soup(in.points, in.polygons, np);
       report.timer.lap("call");
       report.peak_mb = peak_rss_mb();
       report.metrics = measure(soup, in, args.metrics);
@@ -72,23 +70,15 @@ int run(const Arguments& args)
   }
   catch(const std::exception& e)
   {
-    report.peak_mb = peak_rss_mb();
-    report.status = "failed";
-    report.message = e.what();
+    report.fail(e.what());
   }
-  report.print(in);
-  return report.status == "ok" ? 0 : 1;
+  return report.finish(in);
 }
 
 } // namespace
 
 int main(int argc, char** argv)
 {
-  Arguments args;
-  if(!args.parse(argc, argv, {}))
-  {
-    std::cerr << "usage: bcc_runner INPUT [--max-depth D] [--lambda L] [--path soup|c3t3] [--metrics]\n";
-    return 2;
-  }
-  return run(args);
+  return runner_main(argc, argv, {}, "bcc_runner INPUT [--max-depth D] [--lambda L] [--path soup|c3t3] [--metrics]",
+                     "BCC_mesh_3", run);
 }

@@ -6,7 +6,8 @@ For every mesh:
   2. BCC_mesh_3's max_depth is the smallest of 5, 6 whose tet count is at least that count / 1.25 (or --depth);
      its tet count T is the target.
   3. TetGen's volume bound a (switch a) and Mesh_3's size factor R are searched until their counts are within 10% of T
-     (a: proportional update, R: cube-root update; Mesh_3 without optimisers during the search).
+     (a: the added tetrahedra taken as proportional to 1/a; R: secant on log(count) against log(R), starting from
+     count ~ R^-3; Mesh_3 without optimisers during the search). No bound when TetGen's smallest count is enough.
   4. --runs rounds, each running BCC (soup), BCC (C3T3), TetGen and Mesh_3 once in this order; the first round also
      measures quality. Times are medians over the rounds, quoted as ratios to BCC_mesh_3's soup path.
 Writes RESULTS.md, results/comparison.csv, results/comparison_runs.jsonl and results/histograms/<mesh>.svg.
@@ -16,6 +17,7 @@ import argparse
 import csv
 import datetime
 import json
+import math
 import os
 import platform
 import statistics
@@ -44,6 +46,8 @@ class Runner:
             lines = [l for l in p.stdout.splitlines() if l.startswith("{")]
             if lines:
                 r = json.loads(lines[-1])
+            elif p.returncode < 0:
+                r = {"status": "failed", "message": f"crashed (signal {-p.returncode}) without a report"}
             else:
                 tail = (p.stderr.strip().splitlines() or ["no output"])[-1]
                 r = {"status": "failed", "message": f"exit code {p.returncode} without a report: {tail}"}
@@ -94,8 +98,8 @@ def tune(runner, path, name, depth_arg):
     a = None
     if not ok(floor):
         notes.append("TetGen failed without a volume bound: no search")
-    elif floor_tets * (1 - TOLERANCE) > target:
-        notes.append(f"TetGen's smallest count {floor_tets} is above the target: no volume bound")
+    elif floor_tets >= target * (1 - TOLERANCE):
+        notes.append(f"TetGen's smallest count {floor_tets} is already at the target or above: no volume bound")
     else:
         volume = floor.get("input_volume") or 0
         a = 3.0 * volume / target
@@ -116,8 +120,8 @@ def tune(runner, path, name, depth_arg):
             notes.append(f"TetGen volume bound a = {a:.4g} ({best[1]} tets in the search)")
 
     size = 0.015
-    best = None
-    for _ in range(5):
+    best, previous = None, None
+    for _ in range(6):
         r = runner.run("mesh_3_runner", path, mesh_3_options(size, optimise=False), f"{name} search mesh_3 R={size:.4g}")
         if not ok(r) or not r.get("tets"):
             break
@@ -125,7 +129,13 @@ def tune(runner, path, name, depth_arg):
             best = (size, r["tets"])
         if abs(r["tets"] / target - 1) <= TOLERANCE:
             break
-        size *= (r["tets"] / target) ** (1.0 / 3.0)
+        # count ~ R^k: k = -3 where the cells decide, closer to 0 where the surface does; secant in log-log
+        k = -3.0
+        if previous and previous[0] != size and previous[1] != r["tets"]:
+            k = math.log(r["tets"] / previous[1]) / math.log(size / previous[0])
+            k = min(max(k, -3.0), -0.3)
+        previous = (size, r["tets"])
+        size *= (target / r["tets"]) ** (1.0 / k)
     if best:
         size = best[0]
         notes.append(f"Mesh_3 size factor R = {size:.4g} ({best[1]} tets in the search, no optimisers)")
@@ -263,18 +273,22 @@ def write_markdown(results, info, args, path, svg_rel):
              "Hausdorff distance between the mesh's boundary and the input (10^5 random samples per side plus the "
              "vertices, relative to the input's bounding-box diagonal), volume against the input's (`PMP::volume`; "
              "n/a for an open input), wall time per stage (steady clock), peak memory (`getrusage` `ru_maxrss` right "
-             "after meshing, whole process). Time = read to mesh in memory, no output file written.")
+             "after meshing, whole process). Time = read to mesh in memory, no output file written; CPU = the process's "
+             "CPU time over the same span (`CLOCK_PROCESS_CPUTIME_ID`), steadier than wall time on a shared machine.")
     L.append("- **BCC_mesh_3**: `make_tetrahedron_soup` (arrays) and, separately, `make_bcc_mesh_3` (C3T3), lambda 0.2, "
-             "domain inside, default options of the commit; stages from `Statistics::timings_s`.")
+             "domain inside, default options of the commit, on the same `Surface_mesh` as the others when it is "
+             "closed, else on the repaired polygon soup; stages from `Statistics::timings_s`.")
     L.append("- **TetGen** 1.5 (Debian libtet): `tetrahedralize(\"pq1.414Ya<V>z\")`; `Y` keeps the input surface "
              "(without it TetGen refines bunny00's surface to 939k tetrahedra in 33 s). A thrown error code is "
-             "reported with what TetGen printed.")
+             "reported with what TetGen printed; TetGen 1.5 crashes while throwing (it frees its memory twice), so "
+             "it runs in a child process and the crash is reported with TetGen's last lines.")
     L.append("- **CGAL Mesh_3** 5.5: `Polyhedral_mesh_domain_with_features_3` + `detect_features()`, edge_size = "
              "facet_size = cell_size = R x bbox diagonal, facet_distance = R/10 x diagonal, facet_angle 25, "
              "cell_radius_edge_ratio 3, then `perturb_mesh_3` and `exude_mesh_3` (defaults, no time limit).")
     L.append(f"- Sizes: BCC's max_depth is the smallest of 5, 6 whose count reaches TetGen's smallest count / 1.25; "
              f"TetGen's volume bound V and Mesh_3's R are then searched until their counts are within "
-             f"{int(TOLERANCE * 100)}% of BCC's (Mesh_3 without optimisers during the search). "
+             f"{int(TOLERANCE * 100)}% of BCC's (Mesh_3 without optimisers during the search: they change its count a "
+             f"little; the tables flag a count more than 25% from BCC's). "
              f"{args.runs} rounds in alternation (BCC soup, BCC C3T3, TetGen, Mesh_3); times are medians; a ratio "
              f"is the mesher's median time over BCC_mesh_3's (soup path): above 1 means BCC_mesh_3 is faster.\n")
 
@@ -298,7 +312,7 @@ def write_markdown(results, info, args, path, svg_rel):
     L.append("Speed targets of issue 7 (whole meshing at least 5x faster than TetGen and 20x faster than Mesh_3 on "
              "every clean mesh, at comparable counts), judged on the CPU-time ratios:\n")
     for res in results:
-        if not res["meshers"]["bcc"].get("input_closed", False):
+        if not res["meshers"]["bcc"].get("input_closed", False) or not ok(res["meshers"]["bcc"]):
             continue
         for path_key, label in (("bcc", "soup"), ("bcc_c3t3", "C3T3")):
             t = ratio(res, "tetgen", path_key, "cpu_s_median")

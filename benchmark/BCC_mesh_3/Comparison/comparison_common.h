@@ -250,6 +250,20 @@ struct Report
   double peak_mb = 0;
   Metrics metrics;
 
+  // marks the run failed with `why` (the peak memory is taken now)
+  void fail(const std::string& why)
+  {
+    peak_mb = peak_rss_mb();
+    status = "failed";
+    message = why;
+  }
+  // prints the line and returns the runner's exit code
+  int finish(const Input& in) const
+  {
+    print(in);
+    return status == "ok" ? 0 : 1;
+  }
+
   void print(const Input& in, std::ostream& os = std::cout) const
   {
     std::ostringstream s;
@@ -346,13 +360,32 @@ inline bool load_or_report(const Arguments& args, Input& in, Report& report)
   report.timer.restart();
   if(!load_input(args.input, in, error))
   {
-    report.status = "failed";
-    report.message = error;
-    report.print(in);
+    report.fail(error);
+    report.finish(in);
     return false;
   }
   report.timer.lap("read");
   return true;
+}
+
+// The `main` of a runner: parses the command line (`flags` are the options without a value), loads the input
+// (stage "read") and returns `run(args, input, report)`, the exit code; 2 with `usage` for a bad command line.
+template <class Run>
+int runner_main(int argc, char** argv, const std::vector<std::string>& flags, const char* usage,
+                const std::string& mesher, Run run)
+{
+  Arguments args;
+  if(!args.parse(argc, argv, flags))
+  {
+    std::cerr << "usage: " << usage << "\n";
+    return 2;
+  }
+  Input in;
+  Report report;
+  report.mesher = mesher;
+  if(!load_or_report(args, in, report))
+    return 1;
+  return run(args, in, report);
 }
 
 } // namespace bcc_comparison

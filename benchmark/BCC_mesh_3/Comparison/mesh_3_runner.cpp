@@ -71,13 +71,8 @@ void mesh(const Input& in, const double s, const bool optimise, const bool full,
   report.metrics = measure(soup, in, full);
 }
 
-int run(const Arguments& args)
+int run(const Arguments& args, const Input& in, Report& report)
 {
-  Input in;
-  Report report;
-  report.mesher = "CGAL Mesh_3";
-  if(!load_or_report(args, in, report))
-    return 1;
   const double r = std::stod(args.get("--size", "0.015"));
   const bool optimise = !args.has("--no-optimise");
   const double s = r * in.bbox_diagonal;
@@ -92,23 +87,15 @@ int run(const Arguments& args)
   }
   catch(const std::exception& e)
   {
-    report.peak_mb = peak_rss_mb();
-    report.status = "failed";
-    report.message = e.what();
+    report.fail(e.what());
   }
-  report.print(in);
-  return report.status == "ok" ? 0 : 1;
+  return report.finish(in);
 }
 
 } // namespace
 
 int main(int argc, char** argv)
 {
-  Arguments args;
-  if(!args.parse(argc, argv, {"--no-optimise"}))
-  {
-    std::cerr << "usage: mesh_3_runner INPUT [--size R] [--no-optimise] [--metrics]\n";
-    return 2;
-  }
-  return run(args);
+  return runner_main(argc, argv, {"--no-optimise"}, "mesh_3_runner INPUT [--size R] [--no-optimise] [--metrics]",
+                     "CGAL Mesh_3", run);
 }

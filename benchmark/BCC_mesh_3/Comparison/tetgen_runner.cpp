@@ -95,13 +95,8 @@ void to_tetgenio(const Mesh& mesh, tetgenio& io)
   }
 }
 
-int run(const Arguments& args)
+int run(const Arguments& args, const Input& in, Report& report)
 {
-  Input in;
-  Report report;
-  report.mesher = "TetGen";
-  if(!load_or_report(args, in, report))
-    return 1;
   std::string switches = args.get("--switches", "pq1.414Y");
   if(args.has("--max-volume"))
     switches += "a" + args.get("--max-volume", "");
@@ -124,14 +119,12 @@ int run(const Arguments& args)
     if(WIFEXITED(status))
       return WEXITSTATUS(status);
     report.timer.lap("tetrahedralize");
+    report.fail("TetGen crashed (signal " + std::to_string(WTERMSIG(status)) + ") after printing: " +
+                printed_text(messages));
     rusage usage;
     getrusage(RUSAGE_CHILDREN, &usage);
     report.peak_mb = double(usage.ru_maxrss) / 1024.;
-    report.status = "failed";
-    report.message = "TetGen crashed (signal " + std::to_string(WTERMSIG(status)) + ") after printing: " +
-                     printed_text(messages);
-    report.print(in);
-    return 1;
+    return report.finish(in);
   }
   const int saved_stdout = dup(1);
   if(child == 0)
@@ -151,12 +144,9 @@ int run(const Arguments& args)
   {
     dup2(saved_stdout, 1);
     report.timer.lap("tetrahedralize");
-    report.peak_mb = peak_rss_mb();
-    report.status = "failed";
     const std::string printed = messages ? printed_text(messages) : std::string();
-    report.message = error_meaning(code) + (printed.empty() ? std::string() : " (TetGen printed: " + printed + ")");
-    report.print(in);
-    return 1;
+    report.fail(error_meaning(code) + (printed.empty() ? std::string() : " (TetGen printed: " + printed + ")"));
+    return report.finish(in);
   }
   report.timer.lap("tetrahedralize");
   Soup soup;
@@ -169,19 +159,13 @@ int run(const Arguments& args)
   report.timer.lap("extract");
   report.peak_mb = peak_rss_mb();
   report.metrics = measure(soup, in, args.metrics);
-  report.print(in);
-  return 0;
+  return report.finish(in);
 }
 
 } // namespace
 
 int main(int argc, char** argv)
 {
-  Arguments args;
-  if(!args.parse(argc, argv, {}))
-  {
-    std::cerr << "usage: tetgen_runner INPUT [--switches S] [--max-volume V] [--metrics]\n";
-    return 2;
-  }
-  return run(args);
+  return runner_main(argc, argv, {}, "tetgen_runner INPUT [--switches S] [--max-volume V] [--metrics]",
+                     "TetGen", run);
 }
