@@ -87,6 +87,19 @@ Read_mesh read_medit(std::istream& is)
   return m;
 }
 
+// n lines "<i> <x> <y> <z>", i from 1 (Gmsh's $Nodes, TetGen's .node)
+void read_numbered_points(std::istream& is, const std::size_t n, Read_mesh& m)
+{
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    std::size_t id;
+    BI::Coord3 c;
+    is >> id >> c[0] >> c[1] >> c[2];
+    EXPECT_EQ(id, i + 1);
+    m.points.push_back(c);
+  }
+}
+
 // Reads a Gmsh 2.2 ASCII file; fails the test on anything unexpected.
 Read_mesh read_gmsh(std::istream& is)
 {
@@ -102,14 +115,7 @@ Read_mesh read_gmsh(std::istream& is)
   EXPECT_EQ(line, "$Nodes");
   std::size_t n = 0;
   is >> n;
-  for(std::size_t i = 0; i < n; ++i)
-  {
-    std::size_t id;
-    BI::Coord3 c;
-    is >> id >> c[0] >> c[1] >> c[2];
-    EXPECT_EQ(id, i + 1);
-    m.points.push_back(c);
-  }
+  read_numbered_points(is, n, m);
   std::string word;
   is >> word;
   EXPECT_EQ(word, "$EndNodes");
@@ -156,14 +162,7 @@ Read_mesh read_tetgen(std::istream& node, std::istream& ele)
   EXPECT_EQ(dimension, 3);
   EXPECT_EQ(attributes, 0);
   EXPECT_EQ(markers, 0);
-  for(std::size_t i = 0; i < n; ++i)
-  {
-    std::size_t id;
-    BI::Coord3 c;
-    node >> id >> c[0] >> c[1] >> c[2];
-    EXPECT_EQ(id, i + 1);
-    m.points.push_back(c);
-  }
+  read_numbered_points(node, n, m);
   int corners, region;
   ele >> n >> corners >> region;
   EXPECT_EQ(corners, 4);
