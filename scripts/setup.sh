@@ -21,6 +21,7 @@ PACKAGES=(
   libgtest-dev libtbb-dev libeigen3-dev
   tetgen libtet1.5-dev
   python3
+  clang libclang-rt-14-dev
 )
 
 # ---------------------------------------------------------------------------------------------------- packages
