@@ -13,6 +13,7 @@
 // near the surface never depends on the expansion. What "inside" means for each defect class, and
 // how the soup is prepared (prepare_winding_number_soup), is in doc/BCC_mesh_3/robust_input.md.
 
+#include <CGAL/BCC_mesh_3/internal/coord3_operations.h>
 #include <CGAL/BCC_mesh_3/internal/predicates.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -33,20 +34,12 @@ namespace internal {
 
 using Soup_triangle = std::array<std::uint32_t, 3>;
 
-inline Coord3 sub(const Coord3& a, const Coord3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline double dot(const Coord3& a, const Coord3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline Coord3 cross(const Coord3& a, const Coord3& b)
-{
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-inline double norm(const Coord3& a) { return std::sqrt(dot(a, a)); }
-
 // Solid angle of triangle (a, b, c) seen from the origin, signed by the orientation of the
 // triangle (Van Oosterom and Strackee 1983); a, b, c are relative to the query point.
 inline double solid_angle(const Coord3& a, const Coord3& b, const Coord3& c, double la, double lb, double lc)
 {
-  const double num = dot(a, cross(b, c));
-  const double den = la * lb * lc + dot(a, b) * lc + dot(a, c) * lb + dot(b, c) * la;
+  const double num = dot3(a, cross3(b, c));
+  const double den = la * lb * lc + dot3(a, b) * lc + dot3(a, c) * lb + dot3(b, c) * la;
   return 2 * std::atan2(num, den);
 }
 
@@ -57,8 +50,8 @@ inline double direct_winding_number(const std::vector<Coord3>& points, const std
   double sum = 0;
   for(const Soup_triangle& t : triangles)
   {
-    const Coord3 a = sub(points[t[0]], q), b = sub(points[t[1]], q), c = sub(points[t[2]], q);
-    sum += solid_angle(a, b, c, norm(a), norm(b), norm(c));
+    const Coord3 a = sub3(points[t[0]], q), b = sub3(points[t[1]], q), c = sub3(points[t[2]], q);
+    sum += solid_angle(a, b, c, norm3(a), norm3(b), norm3(c));
   }
   return sum / (4 * CGAL_PI);
 }
@@ -140,7 +133,7 @@ inline std::vector<Soup_triangle> prepare_winding_number_soup(const std::vector<
     for(std::size_t i : components[c])
     {
       const Soup_triangle& t = triangles[i];
-      volume += dot(sub(points[t[0]], o), cross(sub(points[t[1]], o), sub(points[t[2]], o)));
+      volume += dot3(sub3(points[t[0]], o), cross3(sub3(points[t[1]], o), sub3(points[t[2]], o)));
     }
     if(volume < 0)
       for(std::size_t i : components[c])
@@ -229,7 +222,7 @@ class Winding_number_oracle
 
   Coord3 area_vector(const Soup_triangle& t) const
   {
-    const Coord3 n = cross(sub(m_points[t[1]], m_points[t[0]]), sub(m_points[t[2]], m_points[t[0]]));
+    const Coord3 n = cross3(sub3(m_points[t[1]], m_points[t[0]]), sub3(m_points[t[2]], m_points[t[0]]));
     return {n[0] / 2, n[1] / 2, n[2] / 2};
   }
 
@@ -252,7 +245,7 @@ class Winding_number_oracle
           n.lo[k] = (std::min)(n.lo[k], m_points[m_triangles[i][v]][k]);
           n.hi[k] = (std::max)(n.hi[k], m_points[m_triangles[i][v]][k]);
         }
-      const double a = norm(area_vector(m_triangles[i]));
+      const double a = norm3(area_vector(m_triangles[i]));
       area += a;
       for(int k = 0; k < 3; ++k)
       {
@@ -269,8 +262,8 @@ class Winding_number_oracle
     for(std::uint32_t i = first; i < first + count; ++i)
     {
       for(int v = 0; v < 3; ++v)
-        n.radius = (std::max)(n.radius, norm(sub(m_points[m_triangles[i][v]], n.center)));
-      const Coord3 an = area_vector(m_triangles[i]), d = sub(centroids[i], n.center);
+        n.radius = (std::max)(n.radius, norm3(sub3(m_points[m_triangles[i][v]], n.center)));
+      const Coord3 an = area_vector(m_triangles[i]), d = sub3(centroids[i], n.center);
       for(int r = 0; r < 3; ++r)
       {
         n.normal_sum[r] += an[r];
@@ -329,12 +322,12 @@ class Winding_number_oracle
     while(top > 0)
     {
       const Node& n = m_nodes[stack[--top]];
-      const Coord3 r = sub(n.center, q);
-      const double d2 = dot(r, r);
+      const Coord3 r = sub3(n.center, q);
+      const double d2 = dot3(r, r);
       if(d2 > expansion * expansion * n.radius * n.radius)
       {
         const double d = std::sqrt(d2), inv3 = 1 / (d2 * d), inv5 = inv3 / d2;
-        double s = dot(n.normal_sum, r) * inv3;
+        double s = dot3(n.normal_sum, r) * inv3;
         for(int i = 0; i < 3; ++i)
           for(int j = 0; j < 3; ++j)
             s += n.moment[3 * i + j] * ((i == j ? inv3 : 0) - 3 * r[i] * r[j] * inv5);
@@ -345,10 +338,10 @@ class Winding_number_oracle
         for(std::uint32_t i = n.first; i < n.first + n.count; ++i)
         {
           const Soup_triangle& t = m_triangles[i];
-          const Coord3 a = sub(m_points[t[0]], q), b = sub(m_points[t[1]], q), c = sub(m_points[t[2]], q);
-          const double la = norm(a), lb = norm(b), lc = norm(c);
+          const Coord3 a = sub3(m_points[t[0]], q), b = sub3(m_points[t[1]], q), c = sub3(m_points[t[2]], q);
+          const double la = norm3(a), lb = norm3(b), lc = norm3(c);
           // A query (nearly) in the plane of a triangle is checked exactly: on it, w is undefined.
-          if(std::abs(dot(a, cross(b, c))) <= 1e-12 * la * lb * lc && on_triangle(t, q))
+          if(std::abs(dot3(a, cross3(b, c))) <= 1e-12 * la * lb * lc && on_triangle(t, q))
             on_surface = true;
           sum += solid_angle(a, b, c, la, lb, lc);
         }
