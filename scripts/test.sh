@@ -39,4 +39,11 @@ echo "test.sh: ctest in ${BUILD_DIR} (test executables: ${executables:-none})"
 ctest --test-dir "${BUILD_DIR}" --output-on-failure --no-tests="${no_tests}" \
   -j "${BCC_TEST_JOBS:-2}" --timeout "${BCC_TEST_TIMEOUT:-900}" "$@"
 
+# Sanitized and fuzzed runs (clang, AddressSanitizer + UBSan): a subset of the tests, and each libFuzzer target for
+# BCC_FUZZ_SECONDS (default 30) from its seeds. BCC_SKIP_SANITIZERS=1 skips both.
+if [[ "${BCC_SKIP_SANITIZERS:-0}" != 1 ]]; then
+  bash "${REPO_ROOT}/test/BCC_mesh_3/fuzz/run_sanitized_tests.sh" "${BUILD_DIR}/sanitize"
+  bash "${REPO_ROOT}/test/BCC_mesh_3/fuzz/run_fuzz.sh" "${BCC_FUZZ_SECONDS:-30}" "${BUILD_DIR}/fuzz"
+fi
+
 echo "test.sh: all tests passed ($((SECONDS - start)) s including setup and build)."

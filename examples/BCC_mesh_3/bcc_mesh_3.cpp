@@ -6,7 +6,7 @@
 // bcc_mesh_3: the command-line tool of BCC_mesh_3.
 //
 //   bcc_mesh_3 [INPUT] [-o OUT] [--max-depth D] [--lambda L] [--domain inside|outside|both]
-//              [--report FILE.json] [--quiet]
+//              [--report FILE.json] [--quiet] [--inside-test auto|exact|winding-number]
 //
 // Meshes INPUT (.off, .obj, .stl or .ply; the bundled default surface when omitted) with
 // CGAL::BCC_mesh_3::make_tetrahedron_soup(), prints what it did and writes OUT (.mesh: Medit, .vtu: VTK; only the
@@ -17,12 +17,11 @@
 // no output file: OUT and the report are written under temporary names in their directory and renamed at the end.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Simple_cartesian.h>
 #include <CGAL/make_bcc_mesh_3.h>
 #include <CGAL/BCC_mesh_3/mesh_quality.h>
 #include <CGAL/BCC_mesh_3/IO/write_tetrahedron_soup.h>
+#include <CGAL/BCC_mesh_3/IO/read_polygon_soup.h>
 
-#include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Real_timer.h>
 #include <CGAL/exceptions.h>
 
@@ -51,16 +50,13 @@ namespace fs = std::filesystem;
 namespace BCC = CGAL::BCC_mesh_3;
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-// Files are read with plain-double points: the STL reader sorts points in a std::map, and with Epick a NaN
-// would reach exact arithmetic (GMP aborts on it) before it could be rejected.
-typedef CGAL::Simple_cartesian<double>::Point_3 Raw_point;
 typedef std::vector<std::vector<std::size_t> > Polygons;
 typedef BCC::Tetrahedron_soup<K::Point_3> Soup;
 typedef std::vector<std::pair<std::string, double> > Timings;
 
 const char* const usage_line =
   "usage: bcc_mesh_3 [INPUT] [-o OUT] [--max-depth D] [--lambda L] [--domain inside|outside|both] "
-  "[--report FILE.json] [--quiet]";
+  "[--report FILE.json] [--quiet] [--inside-test auto|exact|winding-number]";
 
 enum Exit_code { SUCCESS = 0, INPUT_ERROR = 1, USAGE_ERROR = 2 };
 
@@ -82,6 +78,7 @@ struct Options
   int max_depth = BCC::internal::Mesher_settings().max_depth;
   double lambda = BCC::internal::Mesher_settings().lambda;
   BCC::Domain domain = BCC::internal::Mesher_settings().domain;
+  BCC::Inside_test inside_test = BCC::Inside_test::AUTOMATIC;
   bool quiet = false;
   bool help = false;
 };
@@ -132,6 +129,19 @@ std::string set_option(const std::string& flag, const std::string& value, Option
   if(flag == "--max-depth")
     return (parse_int(value, o.max_depth) && o.max_depth >= 2 && o.max_depth <= 10)
              ? "" : "--max-depth: '" + value + "' is not an integer in [2, 10]";
+  if(flag == "--inside-test")
+  {
+    const std::pair<const char*, BCC::Inside_test> names[] = {{"auto", BCC::Inside_test::AUTOMATIC},
+                                                              {"exact", BCC::Inside_test::EXACT_SIDE_OF_TRIANGLE_MESH},
+                                                              {"winding-number", BCC::Inside_test::WINDING_NUMBER}};
+    for(const auto& n : names)
+      if(value == n.first)
+      {
+        o.inside_test = n.second;
+        return "";
+      }
+    return "--inside-test: '" + value + "' is not one of auto, exact, winding-number";
+  }
   if(flag == "--lambda")
     return (parse_double(value, o.lambda) && o.lambda > 0 && o.lambda < 0.5)
              ? "" : "--lambda: '" + value + "' is not a number in (0, 0.5)";
@@ -166,7 +176,8 @@ Options parse_arguments(const std::vector<std::string>& args)
       o.quiet = true;
     else if(a == "-h" || a == "--help")
       o.help = true;
-    else if(a == "-o" || a == "--report" || a == "--max-depth" || a == "--lambda" || a == "--domain")
+    else if(a == "-o" || a == "--report" || a == "--max-depth" || a == "--lambda" || a == "--domain" ||
+            a == "--inside-test")
     {
       if(i + 1 == args.size())
         note(a + ": missing value", "");
@@ -199,43 +210,19 @@ struct Input
   Polygons polygons;
 };
 
-void check_input_file(const std::string& file)
-{
-  std::error_code ec;
-  const fs::file_status st = fs::status(file, ec);
-  if(!fs::exists(st))
-    throw Cli_error(file, "no such file");
-  if(fs::is_directory(st))
-    throw Cli_error(file, "is a directory");
-  const std::string ext = lowercase_extension(file);
-  if(ext != ".off" && ext != ".obj" && ext != ".stl" && ext != ".ply")
-    throw Cli_error(file, "unknown input extension '" + ext + "' (expected .off, .obj, .stl or .ply)");
-  if(!std::ifstream(file))
-    throw Cli_error(file, std::string("cannot open: ") + std::strerror(errno));
-}
-
-// Reads a polygon soup and rejects what the mesher must not see: the library checks the surface, not the
-// coordinates and indices that CGAL's readers pass through unchecked.
+// Reads a polygon soup with the package's strict readers (BCC_mesh_3/IO/read_polygon_soup.h): every malformed
+// file ends in a Read_error naming the problem, with memory proportional to the file.
 Input read_input(const std::string& file)
 {
-  check_input_file(file);
-  std::vector<Raw_point> raw;
   Input in;
-  if(!CGAL::IO::read_polygon_soup(file, raw, in.polygons))
-    throw Cli_error(file, "CGAL cannot parse it as " + lowercase_extension(file).substr(1) + " (malformed file)");
-  if(in.polygons.empty())
-    throw Cli_error(file, "no polygons");
-  for(std::size_t i = 0; i < raw.size(); ++i)
-    if(!std::isfinite(raw[i].x()) || !std::isfinite(raw[i].y()) || !std::isfinite(raw[i].z()))
-      throw Cli_error(file, "point " + std::to_string(i) + " has a non-finite coordinate");
-  for(std::size_t j = 0; j < in.polygons.size(); ++j)
-    for(std::size_t v : in.polygons[j])
-      if(v >= raw.size())
-        throw Cli_error(file, "polygon " + std::to_string(j) + " uses point " + std::to_string(v) + " but there are " +
-                                std::to_string(raw.size()) + " points");
-  in.points.reserve(raw.size());
-  for(const Raw_point& p : raw)
-    in.points.emplace_back(p.x(), p.y(), p.z());
+  try
+  {
+    BCC::IO::read_polygon_soup(file, in.points, in.polygons);
+  }
+  catch(const BCC::IO::Read_error& e)
+  {
+    throw Cli_error(e.file(), e.problem());
+  }
   return in;
 }
 
@@ -393,6 +380,7 @@ void write_report(const Result& r, const Options& o, Pending_file& report)
   field("lambda", json_number(o.lambda));
   field("max_depth", std::to_string(o.max_depth));
   field("domain", json_string(domain_name(o.domain)));
+  field("inside_test", json_string(r.stats.winding_number ? "winding-number" : "exact"));
   field("lattice_nodes", std::to_string(r.stats.lattice_nodes));
   field("lattice_tets", std::to_string(r.stats.lattice_tetrahedra));
   field("cut_edges", std::to_string(r.stats.cut_edges));
@@ -416,7 +404,7 @@ void print_summary(const Result& r, const Options& o)
   std::cout << std::fixed << std::setprecision(2)
             << "input            " << r.input << " (" << r.input_points << " points, " << r.input_polygons << " polygons)\n"
             << "settings         max depth " << o.max_depth << ", lambda " << json_number(o.lambda) << ", domain "
-            << domain_name(o.domain) << "\n"
+            << domain_name(o.domain) << ", inside test " << (r.stats.winding_number ? "winding number" : "exact") << "\n"
             << "lattice          " << r.stats.lattice_nodes << " nodes, " << r.stats.lattice_tetrahedra << " tetrahedra\n"
             << "cut edges        " << r.stats.cut_edges << "\n"
             << "snapped nodes    " << r.stats.snapped_nodes << "\n"
@@ -466,7 +454,8 @@ void run(const Options& o, std::string& subject)
 
   const Soup soup = BCC::make_tetrahedron_soup(
     in.points, in.polygons,
-    CGAL::parameters::lambda(o.lambda).max_depth(o.max_depth).domain(o.domain).statistics(&r.stats));
+    CGAL::parameters::lambda(o.lambda).max_depth(o.max_depth).domain(o.domain).statistics(&r.stats)
+      .inside_test(o.inside_test));
   // The library times its stages from the oracle on; what comes before (soup repair, orientation, conversion to a
   // Surface_mesh) is the rest of the call.
   double stages_s = 0;

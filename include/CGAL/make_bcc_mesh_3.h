@@ -13,12 +13,15 @@
 #include <CGAL/BCC_mesh_3/internal/build_c3t3.h>
 #include <CGAL/BCC_mesh_3/internal/certified_bounds.h>
 #include <CGAL/BCC_mesh_3/internal/oracles/Triangle_mesh_oracle.h>
+#include <CGAL/BCC_mesh_3/internal/oracles/Winding_number_oracle.h>
 
 #include <CGAL/Default.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_mesh_to_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Real_timer.h>
 #include <CGAL/Surface_mesh.h>
@@ -51,10 +54,59 @@ Mesher_settings mesher_settings(const NamedParameters& np)
   return s;
 }
 
-// Runs the pipeline on a closed triangle mesh; throws std::invalid_argument on input it cannot mesh.
+// Runs the mesher with `oracle` and fills `stats`; `oracle_s` is the time the oracle took to build.
+template <class Oracle, class Point_3>
+void run_mesher(const Oracle& oracle, const Bbox_3& bbox, std::size_t input_faces, const Mesher_settings& settings,
+                double oracle_s, Statistics* stats, Tetrahedron_soup<Point_3>& soup)
+{
+  BCC_mesher_3<Oracle> mesher(oracle, settings);
+  mesher(bbox, soup);
+  if(stats)
+  {
+    *stats = mesher.statistics();
+    stats->input_faces = input_faces;
+    stats->timings_s.insert(stats->timings_s.begin(), {"oracle", oracle_s});
+    stats->certified_min_dihedral_deg = certified_min_dihedral_deg(settings);
+    stats->sampled_min_dihedral_deg = sampled_min_dihedral_deg(settings);
+  }
+}
+
+// Meshes the solid of an oriented polygon soup's generalized winding number (see
+// Winding_number_oracle.h); rejects a soup that encloses no volume.
+template <class InputPoint, class Point_3>
+void mesh_by_winding_number(const std::vector<InputPoint>& points, const std::vector<std::vector<std::size_t> >& polygons,
+                            const Mesher_settings& settings, Statistics* stats, Tetrahedron_soup<Point_3>& soup)
+{
+  Real_timer timer;
+  timer.start();
+  std::vector<Coord3> coords;
+  coords.reserve(points.size());
+  for(const InputPoint& p : points)
+    coords.push_back(to_coord3(p));
+  const Winding_number_oracle oracle(coords, prepare_winding_number_soup(coords, polygons));
+  timer.stop();
+  Bbox_3 bbox;
+  for(const Soup_triangle& t : oracle.triangles())
+    for(const std::uint32_t v : t)
+      bbox += Bbox_3(coords[v][0], coords[v][1], coords[v][2], coords[v][0], coords[v][1], coords[v][2]);
+  run_mesher(oracle, bbox, oracle.triangles().size(), settings, timer.time(), stats, soup);
+  const int inside_index = settings.domain == Domain::OUTSIDE ? 0 : inside_subdomain_index;
+  if(std::find(soup.subdomain_indices.begin(), soup.subdomain_indices.end(), inside_index) ==
+     soup.subdomain_indices.end())
+    throw std::invalid_argument("the input surface encloses no volume (no lattice node has a winding number "
+                                "above 1/2: a flat or open patch?)");
+  if(stats)
+    stats->winding_number = true;
+}
+
+// Runs the pipeline on a triangle mesh (faces that are not triangles are triangulated first);
+// throws std::invalid_argument on input it cannot mesh. With Inside_test::AUTOMATIC, a mesh that is
+// closed and free of self-intersections takes the exact Side_of_triangle_mesh path, any other the
+// winding number's.
 template <class TriangleMesh, class VertexPointMap, class GeomTraits, class Point_3>
 void mesh_triangle_mesh(const TriangleMesh& tm, VertexPointMap vpm, const GeomTraits& gt,
-                        const Mesher_settings& settings, Statistics* stats, Tetrahedron_soup<Point_3>& soup)
+                        const Mesher_settings& settings, Inside_test inside_test, Statistics* stats,
+                        Tetrahedron_soup<Point_3>& soup)
 {
   if(faces(tm).first == faces(tm).second)
     throw std::invalid_argument("the input surface has no faces");
@@ -63,34 +115,42 @@ void mesh_triangle_mesh(const TriangleMesh& tm, VertexPointMap vpm, const GeomTr
     Surface_mesh<typename GeomTraits::Point_3> triangulated;
     copy_face_graph(tm, triangulated, parameters::vertex_point_map(vpm));
     Polygon_mesh_processing::triangulate_faces(triangulated, parameters::geom_traits(gt));
-    mesh_triangle_mesh(triangulated, triangulated.points(), gt, settings, stats, soup);
+    mesh_triangle_mesh(triangulated, triangulated.points(), gt, settings, inside_test, stats, soup);
+    return;
+  }
+  Real_timer timer;
+  timer.start();
+  const auto np = parameters::vertex_point_map(vpm).geom_traits(gt);
+  if(inside_test == Inside_test::WINDING_NUMBER ||
+     (inside_test == Inside_test::AUTOMATIC &&
+      (!CGAL::is_closed(tm) || Polygon_mesh_processing::does_self_intersect(tm, np))))
+  {
+    std::vector<typename GeomTraits::Point_3> points;
+    std::vector<std::vector<std::size_t> > polygons;
+    Polygon_mesh_processing::polygon_mesh_to_polygon_soup(tm, points, polygons, np);
+    mesh_by_winding_number(points, polygons, settings, stats, soup);
     return;
   }
   if(!CGAL::is_closed(tm))
     throw std::invalid_argument("the input surface is not closed (it has border edges)");
 
-  Real_timer timer;
-  timer.start();
   using Oracle = Triangle_mesh_oracle<TriangleMesh, GeomTraits, VertexPointMap>;
   const Oracle oracle(tm, vpm, gt);
   timer.stop();
-
-  BCC_mesher_3<Oracle> mesher(oracle, settings);
-  mesher(Polygon_mesh_processing::bbox(tm, parameters::vertex_point_map(vpm).geom_traits(gt)), soup);
-  if(stats)
-  {
-    *stats = mesher.statistics();
-    stats->input_faces = std::size_t(num_faces(tm));
-    stats->timings_s.insert(stats->timings_s.begin(), {"oracle", timer.time()});
-    stats->certified_min_dihedral_deg = certified_min_dihedral_deg(settings);
-    stats->sampled_min_dihedral_deg = sampled_min_dihedral_deg(settings);
-  }
+  run_mesher(oracle, Polygon_mesh_processing::bbox(tm, np), std::size_t(num_faces(tm)), settings, timer.time(), stats,
+             soup);
 }
 
 template <class NamedParameters>
 Statistics* statistics_of(const NamedParameters& np)
 {
   return parameters::choose_parameter<Statistics*>(parameters::get_parameter(np, internal_np::statistics));
+}
+
+template <class NamedParameters>
+Inside_test inside_test_of(const NamedParameters& np)
+{
+  return parameters::choose_parameter(parameters::get_parameter(np, internal_np::inside_test), Inside_test::AUTOMATIC);
 }
 
 template <class TriangleMesh, class NamedParameters, class Point_3>
@@ -101,11 +161,12 @@ void mesh_triangle_mesh(const TriangleMesh& tm, const NamedParameters& np, Tetra
   using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
   const GT gt = choose_parameter<GT>(get_parameter(np, internal_np::geom_traits));
   mesh_triangle_mesh(tm, choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, tm)),
-                     gt, mesher_settings(np), statistics_of(np), soup);
+                     gt, mesher_settings(np), inside_test_of(np), statistics_of(np), soup);
 }
 
-// A polygon soup becomes a closed triangle mesh through CGAL's soup repair and orientation;
-// a soup that does not bound a volume that way is rejected.
+// A polygon soup is repaired and oriented with CGAL's soup functions; if it then is a polygon mesh it
+// goes the way of a mesh (mesh_triangle_mesh), otherwise (non-manifold, not orientable) the winding
+// number's, unless Inside_test::EXACT_SIDE_OF_TRIANGLE_MESH is forced.
 template <class PointRange, class PolygonRange, class NamedParameters, class Point_3>
 void mesh_polygon_soup(const PointRange& points, const PolygonRange& polygons, const NamedParameters& np,
                        Tetrahedron_soup<Point_3>& soup)
@@ -119,9 +180,14 @@ void mesh_polygon_soup(const PointRange& points, const PolygonRange& polygons, c
   Polygon_mesh_processing::repair_polygon_soup(pts, polys);
   if(polys.empty())
     throw std::invalid_argument("the input surface has no valid faces");
-  if(!Polygon_mesh_processing::orient_polygon_soup(pts, polys) ||
-     !Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polys))
-    throw std::invalid_argument("the input surface is not a closed, orientable 2-manifold");
+  const bool oriented = Polygon_mesh_processing::orient_polygon_soup(pts, polys);
+  if(!oriented || !Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polys))
+  {
+    if(inside_test_of(np) == Inside_test::EXACT_SIDE_OF_TRIANGLE_MESH)
+      throw std::invalid_argument("the input surface is not a closed, orientable 2-manifold");
+    mesh_by_winding_number(pts, polys, mesher_settings(np), statistics_of(np), soup);
+    return;
+  }
   Surface_mesh<Input_point> sm;
   Polygon_mesh_processing::polygon_soup_to_polygon_mesh(pts, polys, sm);
   mesh_triangle_mesh(sm, np, soup);

@@ -14,6 +14,7 @@ comparison exactly (see `CGAL::BCC_mesh_3::internal::Crossing_parameter`: the po
 is `|orient(plane, p)| / (|orient(plane, p)| + |orient(plane, q)|)`).
 
 \cgalHasModel `CGAL::BCC_mesh_3::internal::Triangle_mesh_oracle` (closed triangle meshes, exact)
+\cgalHasModel `CGAL::BCC_mesh_3::internal::Winding_number_oracle` (any triangle soup: generalized winding number)
 */
 class BCCDomainOracle_3
 {

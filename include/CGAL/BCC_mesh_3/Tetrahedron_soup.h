@@ -54,6 +54,9 @@ struct Statistics
   /// smallest angle `bcc_angle_bound` attains by sampling for these settings: no proved bound can be higher
   double sampled_min_dihedral_deg = 0;
   std::vector<std::pair<std::string, double> > timings_s; ///< (stage, wall seconds) in pipeline order
+  /// `true` if the node signs came from the generalized winding number, `false` if from the exact
+  /// `Side_of_triangle_mesh` (see the named parameter `inside_test`)
+  bool winding_number = false;
 };
 
 } // namespace BCC_mesh_3

@@ -28,6 +28,7 @@ fail() {
 # ------------------------------------------------------------------------------------------------ success
 
 report_keys=(vertices tets min_dihedral_deg max_dihedral_deg timings_s certified_min_dihedral_deg sampled_min_dihedral_deg input lambda
+             inside_test
              max_depth domain lattice_nodes lattice_tets cut_edges snapped_nodes steiner_points)
 
 check_report() {
@@ -158,7 +159,8 @@ expect_failure "no polygons" 1 no_polygons.off no_polygons.off
 expect_failure "NaN coordinate" 1 nan.stl nan.stl
 expect_failure "infinite coordinate" 1 infinite.ply infinite.ply
 expect_failure "index out of range" 1 bad_index.ply bad_index.ply
-expect_failure "open surface" 1 open.off open.off
+expect_failure "open surface, exact inside test forced" 1 open.off open.off --inside-test exact
+expect_failure "unknown inside test" 2 open.off open.off --inside-test maybe
 expect_failure "no valid faces" 1 flat.off flat.off
 expect_failure "non-numeric lambda" 2 open.off open.off --lambda abc
 expect_failure "lambda 0.5" 2 open.off open.off --lambda 0.5
@@ -177,9 +179,83 @@ expect_failure "report folder missing" 1 nowhere/r.json --max-depth 2 --report n
 mkdir -p out_is_a_directory.mesh
 expect_failure "output is a directory" 1 out_is_a_directory.mesh --max-depth 2 -o out_is_a_directory.mesh
 
+# ------------------------------------------------------------------------------------------------ readers
+# The strict readers (BCC_mesh_3/IO/read_polygon_soup.h): malformed files of every format fail with one line.
+tet_faces='3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n'
+: >empty.off
+printf "OFF\n4 4 0\n0 0 0\n1 0 0\n" >truncated.off
+printf "OFX\n4 4 0\n${tet_vertices}${tet_faces}" >wrong_header.off
+printf "OFF\n999999999999 4 0\n${tet_vertices}${tet_faces}" >absurd_count.off
+printf "OFF\n4 4 0\n${tet_vertices}3 0 2 1\n3 0 1 3\n3 0 -3 2\n3 1 2 3\n" >negative_index.off
+printf "OFF\n4 4 0\n0 0 0\n1e999 0 0\n0 1 0\n0 0 1\n${tet_faces}" >overflow.off
+printf "OFF\n4 4 0\n0 0 0\n1 zero 0\n0 1 0\n0 0 1\n${tet_faces}" >non_numeric.off
+printf "OFF\n4 4 0\n${tet_vertices}${tet_faces}\x00\x01\x02\xff\xfe" >binary_garbage.off
+printf "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 9\n" >bad_index.obj
+printf "solid t\nfacet normal 0 0 0\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n" >truncated.stl
+head -c 200 /dev/zero >size_mismatch.stl
+printf "ply\nformat ascii 1.0\nelement vertex 4000000000\nproperty float x\nproperty float y\nproperty float z\n\
+element face 4\nproperty list uchar int vertex_indices\nend_header\n${tet_vertices}${tet_faces}" >absurd_count.ply
+printf "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n\
+element face 4\nproperty list uchar int vertex_indices\nend_header\n${tet_vertices}3 0 2 1\n3 0 1\n" >truncated.ply
+# a flat disk (a square of two triangles) encloses no volume
+printf "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n" >disk.off
+expect_failure "empty file" 1 empty.off empty.off
+expect_failure "truncated OFF" 1 truncated.off truncated.off
+expect_failure "wrong OFF header" 1 wrong_header.off wrong_header.off
+expect_failure "absurd OFF vertex count" 1 absurd_count.off absurd_count.off
+expect_failure "negative OFF index" 1 negative_index.off negative_index.off
+expect_failure "overflowing coordinate" 1 overflow.off overflow.off
+expect_failure "non-numeric coordinate" 1 non_numeric.off non_numeric.off
+expect_failure "binary garbage in OFF" 1 binary_garbage.off binary_garbage.off
+expect_failure "OBJ index out of range" 1 bad_index.obj bad_index.obj
+expect_failure "truncated ASCII STL" 1 truncated.stl truncated.stl
+expect_failure "binary STL of the wrong size" 1 size_mismatch.stl size_mismatch.stl
+expect_failure "absurd PLY vertex count" 1 absurd_count.ply absurd_count.ply
+expect_failure "truncated PLY" 1 truncated.ply truncated.ply
+expect_failure "flat disk (no enclosed volume)" 1 disk.off disk.off
+
+# expect_success <description> <input> <text the summary must contain>: the tetrahedron in another format meshes.
+expect_success() {
+  "${cli}" "$2" --max-depth 3 >stdout.txt 2>stderr.txt
+  local rc=$?
+  if [[ ${rc} -ne 0 ]]; then
+    fail "$1: exit ${rc}: $(cat stderr.txt)"
+  elif ! grep -q "$3" stdout.txt; then
+    fail "$1: the summary lacks '$3'"
+  else
+    echo "ok: $1"
+  fi
+}
+printf "COFF\r\n# a comment line\r\n4 4 0 # counts\r\n0 0 0 255 0 0\r\n1 0 0 0 255 0\r\n0 1 0 0 0 255\r\n\
+0 0 1 9 9 9\r\n3 0 2 1\r\n3 0 1 3\r\n3 0 3 2\r\n3 1 2 3\r\n" >coff_crlf.off
+printf "# tet\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvt 0 0\nvn 0 0 1\ng all\n\
+f 1/1/1 3/1/1 2/1/1\nf 1//1 2//1 4//1\nf 1/1 4/1 3/1\nf -3 -2 -1\n" >faces.obj
+printf "solid t\n" >ascii.stl
+for f in "0 0 0|0 1 0|1 0 0" "0 0 0|1 0 0|0 0 1" "0 0 0|0 0 1|0 1 0" "1 0 0|0 1 0|0 0 1"; do
+  IFS='|' read -r a b c <<<"${f}"
+  printf "facet normal 0 0 0\n outer loop\n  vertex %s\n  vertex %s\n  vertex %s\n endloop\nendfacet\n" \
+    "${a}" "${b}" "${c}" >>ascii.stl
+done
+printf "endsolid t\n" >>ascii.stl
+{
+  printf 'ply\nformat binary_big_endian 1.0\ncomment big endian\nelement vertex 4\nproperty double x\n'
+  printf 'property double y\nproperty double z\nelement face 4\nproperty list uchar uint vertex_indices\nend_header\n'
+  zero='\x00\x00\x00\x00\x00\x00\x00\x00' one='\x3f\xf0\x00\x00\x00\x00\x00\x00'
+  printf "${zero}${zero}${zero}${one}${zero}${zero}${zero}${one}${zero}${zero}${zero}${one}"
+  printf '\x03\x00\x00\x00\x00\x00\x00\x00\x02\x00\x00\x00\x01'
+  printf '\x03\x00\x00\x00\x00\x00\x00\x00\x01\x00\x00\x00\x03'
+  printf '\x03\x00\x00\x00\x00\x00\x00\x00\x03\x00\x00\x00\x02'
+  printf '\x03\x00\x00\x00\x01\x00\x00\x00\x02\x00\x00\x00\x03'
+} >big_endian.ply
+expect_success "COFF with comments and CRLF" coff_crlf.off "inside test exact"
+expect_success "OBJ with v/vt/vn and relative indices" faces.obj "inside test exact"
+expect_success "ASCII STL" ascii.stl "inside test exact"
+expect_success "binary big-endian PLY" big_endian.ply "inside test exact"
+expect_success "open surface (winding number)" open.off "inside test winding number"
+
 # A failed run leaves an older file at the output path as it was.
 echo old >old.mesh
-"${cli}" open.off -o old.mesh >/dev/null 2>&1
+"${cli}" disk.off -o old.mesh >/dev/null 2>&1
 [[ "$(cat old.mesh)" == old ]] || fail "a failed run changed an existing output file"
 check_no_temporaries "failures"
 
