@@ -318,7 +318,9 @@ def write_markdown(results, info, args, path, svg_rel):
             t = ratio(res, "tetgen", path_key, "cpu_s_median")
             m = ratio(res, "mesh_3", path_key, "cpu_s_median")
             verdict = lambda x, goal: "n/a" if x is None else ("met" if x >= goal else "**not met**")
-            L.append(f"- {res['mesh']} ({label}): TetGen {fmt(t)}x ({verdict(t, 5)}), Mesh_3 {fmt(m)}x ({verdict(m, 20)})")
+            times = lambda x: "n/a" if x is None else f"{fmt(x)}x"
+            L.append(f"- {res['mesh']} ({label}): TetGen {times(t)} ({verdict(t, 5)}), "
+                     f"Mesh_3 {times(m)} ({verdict(m, 20)})")
     L.append("")
 
     L.append("## All figures\n")
