@@ -211,6 +211,7 @@ def machine():
     versions = out(["dpkg-query", "-W", "-f=${Package} ${Version}; ", "libcgal-dev", "libtet1.5-dev"])
     return {"cpus": os.cpu_count(), "cpu": cpu, "memory_gb": round(mem, 1), "kernel": platform.release(),
             "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+            "load": os.getloadavg()[1],
             "commit": os.environ.get("BCC_COMPARISON_COMMIT") or out(["git", "rev-parse", "--short", "HEAD"]),
             "dirty": not os.environ.get("BCC_COMPARISON_COMMIT")
                      and bool(out(["git", "status", "--porcelain", "--untracked-files=no"])), "versions": versions}
@@ -263,7 +264,8 @@ def write_markdown(results, info, args, path, svg_rel):
              + (" " + " ".join(args.extra_args) if args.extra_args else "") + "` (driver `compare.py`); "
              "raw runs in `results/comparison_runs.jsonl`, the table below in `results/comparison.csv`.\n")
     L.append(f"Machine: {info['cpus']} CPUs ({info['cpu']}), {info['memory_gb']} GB, Linux {info['kernel']}; "
-             f"{info['date']}; commit {info['commit']}{' with uncommitted changes' if info['dirty'] else ''}; "
+             f"started {info['date']} (load average {info['load']:.1f} over the 5 minutes before); "
+             f"commit {info['commit']}{' with uncommitted changes' if info['dirty'] else ''}; "
              f"{info['versions']} One thread everywhere; the machine is shared, so single times are noisy.\n")
     L.append("## Method\n")
     L.append("- Every runner reads the `.off` file the same way (polygon soup, `repair_polygon_soup`, "
