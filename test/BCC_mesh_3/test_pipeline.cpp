@@ -706,9 +706,12 @@ TEST(BCC_pipeline, bad_input_is_rejected)
   Mesh open = read_mesh(BCC_DEFAULT_SURFACE);
   CGAL::Euler::remove_face(halfedge(*faces(open).begin(), open), open);
   ASSERT_FALSE(CGAL::is_closed(open));
-  expect_invalid_argument([&] { CGAL::BCC_mesh_3::make_tetrahedron_soup(open, BP::max_depth(4)); }, "not closed",
-                          "open mesh (soup)");
-  expect_invalid_argument([&] { CGAL::make_bcc_mesh_3(open, BP::max_depth(4)); }, "not closed", "open mesh (c3t3)");
+  // (the automatic inside test meshes it with the winding number: test_robust_input)
+  const auto exact = BP::max_depth(4).inside_test(CGAL::BCC_mesh_3::Inside_test::EXACT_SIDE_OF_TRIANGLE_MESH);
+  expect_invalid_argument([&] { CGAL::BCC_mesh_3::make_tetrahedron_soup(open, exact); }, "not closed",
+                          "open mesh, exact inside test (soup)");
+  expect_invalid_argument([&] { CGAL::make_bcc_mesh_3(open, exact); }, "not closed",
+                          "open mesh, exact inside test (c3t3)");
 
   // a closed tetrahedron whose four vertices coincide
   Mesh point;
@@ -720,16 +723,15 @@ TEST(BCC_pipeline, bad_input_is_rejected)
   point.add_face(v0, v3, v2);
   point.add_face(v1, v2, v3);
   ASSERT_TRUE(CGAL::is_closed(point));
-  expect_invalid_argument([&] { CGAL::BCC_mesh_3::make_tetrahedron_soup(point, BP::max_depth(4)); }, "extent",
+  expect_invalid_argument([&] { CGAL::BCC_mesh_3::make_tetrahedron_soup(point, exact); }, "extent",
                           "coincident points (soup)");
-  expect_invalid_argument([&] { CGAL::make_bcc_mesh_3(point, BP::max_depth(4)); }, "extent",
-                          "coincident points (c3t3)");
+  expect_invalid_argument([&] { CGAL::make_bcc_mesh_3(point, exact); }, "extent", "coincident points (c3t3)");
 
   // a polygon soup that bounds no volume
   const std::vector<Point> points = {Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0)};
   const std::vector<std::vector<std::size_t> > one_triangle = {{0, 1, 2}};
   expect_invalid_argument([&] { CGAL::BCC_mesh_3::make_tetrahedron_soup(points, one_triangle, BP::max_depth(4)); },
-                          "closed", "open polygon soup");
+                          "encloses no volume", "open polygon soup");
   const std::vector<std::vector<std::size_t> > no_polygons;
   expect_invalid_argument([&] { CGAL::make_bcc_mesh_3(points, no_polygons, BP::max_depth(4)); }, "faces",
                           "empty polygon soup");
