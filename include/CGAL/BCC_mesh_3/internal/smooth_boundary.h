@@ -28,7 +28,7 @@
 // Rule 3 makes the global minimum dihedral angle non-decreasing and never below the bound. Vertices move
 // one at a time in index order with the positions as updated so far (Gauss-Seidel): the result depends
 // on the soup and the input only, not on threads or timing. Only vertices on a face between two different
-// subdomain indices move; the box hull never does. doc/BCC_mesh_3/smoothing.md has the measured effect.
+// subdomain indices and not on the box hull move. doc/BCC_mesh_3/smoothing.md has the measured effect.
 
 #include <CGAL/BCC_mesh_3/Tetrahedron_soup.h>
 #include <CGAL/BCC_mesh_3/internal/coord3_operations.h>
@@ -46,6 +46,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -105,8 +106,13 @@ class Input_surface
   std::vector<Coord3> m_vertices;
 
 public:
-  explicit Input_surface(const std::vector<std::array<Coord3, 3> >& triangles)
+  // The triangles are sorted (corners, then the list): the queries' rounding then does not depend on how the
+  // input lists its faces and their corners.
+  explicit Input_surface(std::vector<std::array<Coord3, 3> > triangles)
   {
+    for(auto& t : triangles)
+      std::sort(t.begin(), t.end());
+    std::sort(triangles.begin(), triangles.end());
     for(const auto& t : triangles)
     {
       const Triangle tr(to_point(t[0]), to_point(t[1]), to_point(t[2]));
@@ -142,20 +148,42 @@ class Boundary_smoother
 
   Tetrahedron_soup<Point>& m_soup;
   double m_bound_deg;
-  std::vector<std::array<std::size_t, 3> > m_triangles; // boundary triangles, outward from the larger index
+  std::vector<char> m_on_hull;                          // vertices on the box hull
+  std::vector<std::array<std::size_t, 3> > m_triangles; // boundary triangles, out of the input's interior
   std::vector<std::size_t> m_vertices;                  // boundary vertices, increasing
   Adjacency m_vertex_triangles, m_vertex_tets, m_triangle_neighbours;
   double m_mean_edge_length;
 
-  static std::vector<std::array<std::size_t, 3> > boundary_triangles(const Tetrahedron_soup<Point>& soup)
+  // The triangles oriented out of the input's interior,
+  // each starting at its smallest vertex, in the order of their sorted vertex triples: the same list whichever
+  // side the domain is on (inside, outside and both give the same surface with other labels), so that the
+  // smoothing moves the same vertices the same way. `on_hull` flags the vertices on the box hull, which must
+  // stay (the tetrahedra fill the box).
+  static std::vector<std::array<std::size_t, 3> > boundary_triangles(const Tetrahedron_soup<Point>& soup,
+                                                                    std::vector<char>& on_hull)
   {
-    std::vector<std::array<std::size_t, 3> > result;
-    for(const Face_id f : soup_boundary_faces(soup, true))
+    // the larger index is the outside's when the outside is meshed (2 against 1 or 0), else the inside's (1 against 0)
+    const bool from_outside = std::find(soup.subdomain_indices.begin(), soup.subdomain_indices.end(),
+                                        outside_subdomain_index) != soup.subdomain_indices.end();
+    std::vector<std::pair<std::array<std::size_t, 3>, std::array<std::size_t, 3> > > keyed; // (sorted, oriented)
+    for(const Face_id f : soup_boundary_faces(soup, true, &on_hull))
     {
+      // the face as its larger-index tetrahedron has it, turned out of the interior
       const std::array<std::size_t, 4>& T = soup.tetrahedra[f / 4];
       const int k = int(f % 4);
-      result.push_back({T[face_vertex(k, 0)], T[face_vertex(k, 1)], T[face_vertex(k, 2)]});
+      std::array<std::size_t, 3> t = {T[face_vertex(k, 0)], T[face_vertex(k, 1)], T[face_vertex(k, 2)]};
+      if(from_outside)
+        std::swap(t[1], t[2]);
+      std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+      std::array<std::size_t, 3> key = t;
+      std::sort(key.begin(), key.end());
+      keyed.emplace_back(key, t);
     }
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<std::array<std::size_t, 3> > result;
+    result.reserve(keyed.size());
+    for(const auto& k : keyed)
+      result.push_back(k.second);
     return result;
   }
 
@@ -381,23 +409,25 @@ class Boundary_smoother
     return add3(x, scale3(1. / double(n), shift));
   }
 
-  static std::vector<std::size_t> used_vertices(const std::size_t n, const std::vector<std::array<std::size_t, 3> >& triangles)
+  // the vertices of `triangles` not on the hull, increasing
+  static std::vector<std::size_t> movable_vertices(const std::vector<std::array<std::size_t, 3> >& triangles,
+                                                   const std::vector<char>& on_hull)
   {
-    std::vector<char> used(n, 0);
+    std::vector<char> used(on_hull.size(), 0);
     for(const auto& t : triangles)
       for(std::size_t v : t)
         used[v] = 1;
     std::vector<std::size_t> result;
-    for(std::size_t v = 0; v < n; ++v)
-      if(used[v])
+    for(std::size_t v = 0; v < used.size(); ++v)
+      if(used[v] && !on_hull[v])
         result.push_back(v);
     return result;
   }
 
 public:
   Boundary_smoother(Tetrahedron_soup<Point>& soup, const double bound_deg)
-    : m_soup(soup), m_bound_deg(bound_deg), m_triangles(boundary_triangles(soup)),
-      m_vertices(used_vertices(soup.points.size(), m_triangles)),
+    : m_soup(soup), m_bound_deg(bound_deg), m_triangles(boundary_triangles(soup, m_on_hull)),
+      m_vertices(movable_vertices(m_triangles, m_on_hull)),
       m_vertex_triangles(vertex_triangles(soup.points.size(), m_triangles)),
       m_vertex_tets(vertex_tets(soup, m_vertex_triangles)),
       m_triangle_neighbours(triangle_neighbours(m_triangles, m_vertex_triangles)),

@@ -21,9 +21,11 @@ namespace internal {
 
 // Boundary facets of a soup, as (tetrahedron, face) ids 4t+k, taken from the tetrahedron with the
 // larger label (so from a measured one). With `interior_only`, facets on the box hull are left out.
-// Empty if the faces cannot be matched (an invalid soup).
+// Empty if the faces cannot be matched (an invalid soup). With `hull_vertices`, also flags the vertices of
+// the faces that have no tetrahedron on their other side (the box hull).
 template <class Point_3>
-std::vector<Face_id> soup_boundary_faces(const Tetrahedron_soup<Point_3>& soup, const bool interior_only)
+std::vector<Face_id> soup_boundary_faces(const Tetrahedron_soup<Point_3>& soup, const bool interior_only,
+                                         std::vector<char>* hull_vertices = nullptr)
 {
   std::vector<Face_id> result;
   if(soup.subdomain_indices.size() != soup.tetrahedra.size())
@@ -33,9 +35,14 @@ std::vector<Face_id> soup_boundary_faces(const Tetrahedron_soup<Point_3>& soup, 
   if(matching.run(soup.points.size(), soup.tetrahedra, bad_tet) != Face_matching_error::NONE)
     return result;
   const std::vector<int>& label = soup.subdomain_indices;
+  if(hull_vertices)
+    hull_vertices->assign(soup.points.size(), 0);
   for(Face_id f = 0; f < matching.opposite.size(); ++f)
   {
     const Face_id g = matching.opposite[f];
+    if(g == no_face && hull_vertices)
+      for(int i = 0; i < 3; ++i)
+        (*hull_vertices)[soup.tetrahedra[f / 4][std::size_t(outward_face_vertices[f % 4][i])]] = 1;
     if(g == no_face && interior_only)
       continue;
     const int a = label[f / 4];
