@@ -13,6 +13,7 @@
 #include <CGAL/BCC_mesh_3/internal/build_c3t3.h>
 #include <CGAL/BCC_mesh_3/internal/certified_bounds.h>
 #include <CGAL/BCC_mesh_3/internal/oracles/Triangle_mesh_oracle.h>
+#include <CGAL/BCC_mesh_3/internal/smooth_boundary.h>
 #include <CGAL/BCC_mesh_3/internal/oracles/Winding_number_oracle.h>
 
 #include <CGAL/Default.h>
@@ -50,24 +51,61 @@ Mesher_settings mesher_settings(const NamedParameters& np)
   Mesher_settings s;
   s.lambda = choose_parameter(get_parameter(np, internal_np::lambda), s.lambda);
   s.max_depth = choose_parameter(get_parameter(np, internal_np::max_depth), s.max_depth);
+  s.min_depth = choose_parameter(get_parameter(np, internal_np::min_depth), s.min_depth);
+  s.flatness = choose_parameter(get_parameter(np, internal_np::flatness), s.flatness);
+  s.uniform_surface = choose_parameter(get_parameter(np, internal_np::uniform_surface), s.uniform_surface);
+  s.grading = choose_parameter(get_parameter(np, internal_np::grading), s.grading);
+  s.angle_bound_deg = choose_parameter(get_parameter(np, internal_np::angle_bound), s.angle_bound_deg);
   s.domain = choose_parameter(get_parameter(np, internal_np::domain), s.domain);
+  s.smoothing = choose_parameter(get_parameter(np, internal_np::smoothing), s.smoothing);
+  s.smoothing_iterations = choose_parameter(get_parameter(np, internal_np::smoothing_iterations), s.smoothing_iterations);
+  if(s.smoothing_iterations < 0)
+    throw std::invalid_argument("smoothing_iterations must not be negative");
   return s;
+}
+
+// The faces of a triangle mesh as coordinate triples, what the octree refines on.
+template <class TriangleMesh, class VertexPointMap>
+std::vector<std::array<Coord3, 3> > surface_triangles(const TriangleMesh& tm, VertexPointMap vpm)
+{
+  std::vector<std::array<Coord3, 3> > triangles;
+  triangles.reserve(std::size_t(num_faces(tm)));
+  for(const auto f : faces(tm))
+  {
+    std::array<Coord3, 3> t;
+    int i = 0;
+    for(const auto v : vertices_around_face(halfedge(f, tm), tm))
+    {
+      const auto& p = get(vpm, v);
+      t[std::size_t(i++)] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    }
+    triangles.push_back(t);
+  }
+  return triangles;
 }
 
 // Runs the mesher with `oracle` and fills `stats`; `oracle_s` is the time the oracle took to build.
 template <class Oracle, class Point_3>
-void run_mesher(const Oracle& oracle, const Bbox_3& bbox, std::size_t input_faces, const Mesher_settings& settings,
-                double oracle_s, Statistics* stats, Tetrahedron_soup<Point_3>& soup)
+void run_mesher(const Oracle& oracle, const Bbox_3& bbox, const std::vector<std::array<Coord3, 3> >& triangles,
+                const Mesher_settings& settings, double oracle_s, Statistics* stats, Tetrahedron_soup<Point_3>& soup)
 {
   BCC_mesher_3<Oracle> mesher(oracle, settings);
-  mesher(bbox, soup);
+  mesher(bbox, triangles, soup);
+  Real_timer smoothing_timer;
+  smoothing_timer.start();
+  const std::size_t moves = settings.smoothing ? smooth_boundary(soup, triangles, settings.smoothing_iterations,
+                                                                 certified_min_dihedral_deg(settings))
+                                               : 0;
+  smoothing_timer.stop();
   if(stats)
   {
     *stats = mesher.statistics();
-    stats->input_faces = input_faces;
+    stats->input_faces = triangles.size();
     stats->timings_s.insert(stats->timings_s.begin(), {"oracle", oracle_s});
+    if(settings.smoothing)
+      stats->timings_s.emplace_back("smooth", smoothing_timer.time());
+    stats->smoothing_moves = moves;
     stats->certified_min_dihedral_deg = certified_min_dihedral_deg(settings);
-    stats->sampled_min_dihedral_deg = sampled_min_dihedral_deg(settings);
   }
 }
 
@@ -86,10 +124,14 @@ void mesh_by_winding_number(const std::vector<InputPoint>& points, const std::ve
   const Winding_number_oracle oracle(coords, prepare_winding_number_soup(coords, polygons));
   timer.stop();
   Bbox_3 bbox;
+  std::vector<std::array<Coord3, 3> > triangles;
   for(const Soup_triangle& t : oracle.triangles())
-    for(const std::uint32_t v : t)
-      bbox += Bbox_3(coords[v][0], coords[v][1], coords[v][2], coords[v][0], coords[v][1], coords[v][2]);
-  run_mesher(oracle, bbox, oracle.triangles().size(), settings, timer.time(), stats, soup);
+  {
+    triangles.push_back({coords[t[0]], coords[t[1]], coords[t[2]]});
+    for(const Coord3& c : triangles.back())
+      bbox += Bbox_3(c[0], c[1], c[2], c[0], c[1], c[2]);
+  }
+  run_mesher(oracle, bbox, triangles, settings, timer.time(), stats, soup);
   const int inside_index = settings.domain == Domain::OUTSIDE ? 0 : inside_subdomain_index;
   if(std::find(soup.subdomain_indices.begin(), soup.subdomain_indices.end(), inside_index) ==
      soup.subdomain_indices.end())
@@ -137,7 +179,7 @@ void mesh_triangle_mesh(const TriangleMesh& tm, VertexPointMap vpm, const GeomTr
   using Oracle = Triangle_mesh_oracle<TriangleMesh, GeomTraits, VertexPointMap>;
   const Oracle oracle(tm, vpm, gt);
   timer.stop();
-  run_mesher(oracle, Polygon_mesh_processing::bbox(tm, np), std::size_t(num_faces(tm)), settings, timer.time(), stats,
+  run_mesher(oracle, Polygon_mesh_processing::bbox(tm, np), surface_triangles(tm, vpm), settings, timer.time(), stats,
              soup);
 }
 
@@ -284,6 +326,19 @@ auto make_tetrahedron_soup(const PointRange& points, const PolygonRange& polygon
 ///     \cgalParamType{`int`}
 ///     \cgalParamDefault{6}
 ///     \cgalParamExtra{must lie in [2, 10]}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{smoothing}
+///     \cgalParamDescription{whether the domain boundary is smoothed and projected toward the input after the
+///       stencils; every vertex move keeps the smallest dihedral angle around the vertex from decreasing and at
+///       or above the certified bound}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{smoothing_iterations}
+///     \cgalParamDescription{number of boundary smoothing iterations}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{3}
+///     \cgalParamExtra{must not be negative}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{domain}
 ///     \cgalParamDescription{which side of the surface is meshed: `Domain::INSIDE`, `Domain::OUTSIDE`

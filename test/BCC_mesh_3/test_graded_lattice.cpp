@@ -25,6 +25,8 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
+#include "test_meshes.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -474,13 +476,7 @@ std::vector<Triangle> read_triangles(const std::string& path, CGAL::Bbox_3& bbox
   return tris;
 }
 
-std::string data_dir()
-{
-  const char* env = std::getenv("BCC_DATA_DIR");
-  if(env && *env)
-    return env;
-  return BCC_DEFAULT_DATA_DIR;
-}
+using test_meshes::data_dir;
 
 void run_mesh(const std::string& name, const std::string& path, int depth, bool scan)
 {
@@ -556,8 +552,27 @@ TEST(GradedLattice, UniformSurfaceOption)
   s.split_faces_larger_than_cell = false;
   s.min_depth = 3;
   I::build_octree(tris, bbox, s, t);
+  // Depth 3 near the surface, except where it meets the cells on the cube's boundary: those are refined to
+  // max_depth (the surface keeps the uniform margin there), and balancing propagates that over two
+  // depth-3 cells at most.
+  const std::int64_t n = t.finest_per_side(), reach = 2 * t.cell_size(3);
+  std::size_t boundary_leaves_on_surface = 0;
   for(std::uint32_t c : t.leaves())
-    EXPECT_LE(t.cells[c].depth, 3); // depth 3 near the surface; balancing splits only coarser leaves
+  {
+    const I::Octree_cell& cell = t.cells[c];
+    std::int64_t to_boundary = n;
+    for(int i = 0; i < 3; ++i)
+      to_boundary = (std::min)({to_boundary, std::int64_t(cell.min[i]),
+                                n - std::int64_t(cell.min[i]) - std::int64_t(t.cell_size(cell.depth))});
+    if(to_boundary == 0 && cell.touches_surface)
+    {
+      EXPECT_EQ(cell.depth, 5);
+      ++boundary_leaves_on_surface;
+    }
+    if(to_boundary >= reach)
+      EXPECT_LE(cell.depth, 3);
+  }
+  EXPECT_GT(boundary_leaves_on_surface, 0u); // the bbox extremes touch the margin cells
   expect_balanced(t);
 }
 

@@ -28,6 +28,8 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/convex_hull_3.h>
 
+#include "test_meshes.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -64,20 +66,8 @@ std::string domain_name(Domain d)
   return d == Domain::INSIDE ? "inside" : (d == Domain::OUTSIDE ? "outside" : "both");
 }
 
-Mesh read_mesh(const std::string& path)
-{
-  Mesh m;
-  const bool ok = CGAL::IO::read_polygon_mesh(path, m);
-  EXPECT_TRUE(ok) << "cannot read " << path;
-  EXPECT_FALSE(m.is_empty()) << path;
-  return m;
-}
-
-std::string data_dir()
-{
-  const char* env = std::getenv("BCC_DATA_DIR");
-  return (env != nullptr && *env != '\0') ? std::string(env) : std::string(BCC_DEFAULT_DATA_DIR);
-}
+Mesh read_mesh(const std::string& path) { return test_meshes::read_mesh<Mesh>(path); }
+using test_meshes::data_dir;
 
 // A closed mesh from triangles (points deduplicated exactly), oriented to bound a volume.
 Mesh mesh_from_triangles(const std::vector<std::array<Point, 3> >& triangles)
@@ -322,8 +312,16 @@ TEST_P(Default_surface, soup_and_c3t3_are_conforming)
   EXPECT_EQ(c3t3.number_of_cells_in_complex(), cells_in_domain(soup));
   EXPECT_EQ(c3t3.triangulation().number_of_finite_cells(), soup.tetrahedra.size());
   EXPECT_GT(c3t3.number_of_facets_in_complex(), 0u);
-  EXPECT_EQ(stats.lattice_tetrahedra, std::size_t(3 * (1 << depth) * (1 << depth) * ((1 << depth) - 1) * 4 +
-                                                   6 * (1 << depth) * (1 << depth) * 2));
+  EXPECT_GT(stats.octree_leaves, 0u); // the default, graded lattice
+  // Without grading: the uniform lattice, 12 tetrahedra per pair of face-adjacent cells and 4 per box face.
+  Statistics uniform;
+  const Soup uniform_soup = CGAL::BCC_mesh_3::make_tetrahedron_soup(
+    surface, BP::max_depth(depth).domain(domain).grading(false).statistics(&uniform));
+  EXPECT_TRUE(BI::is_valid_tetrahedron_soup(uniform_soup, &why)) << why;
+  EXPECT_EQ(uniform.octree_leaves, 0u);
+  EXPECT_EQ(uniform.lattice_tetrahedra, std::size_t(3 * (1 << depth) * (1 << depth) * ((1 << depth) - 1) * 4 +
+                                                     6 * (1 << depth) * (1 << depth) * 2));
+  EXPECT_LT(stats.lattice_tetrahedra, uniform.lattice_tetrahedra);
 
   // the same volumes in the soup and the complex; the sides add up to the box
   const double inside = CGAL::BCC_mesh_3::volume(soup, 1), outside = CGAL::BCC_mesh_3::volume(soup, 2),
@@ -406,12 +404,14 @@ TEST_P(Degenerate, valid_meshes_with_the_right_volume)
   check_frame(input, depth);
   const double input_volume = PMP::volume(input);
 
+  // The cases are degenerate with respect to the uniform lattice: no grading, so that they stay so.
   Statistics stats;
-  const Soup soup = CGAL::BCC_mesh_3::make_tetrahedron_soup(input, BP::max_depth(depth).statistics(&stats));
+  const Soup soup =
+    CGAL::BCC_mesh_3::make_tetrahedron_soup(input, BP::max_depth(depth).grading(false).statistics(&stats));
   std::string why;
   EXPECT_TRUE(BI::is_valid_tetrahedron_soup(soup, &why)) << c.name << ": " << why;
   check_soup_topology(soup, 1);
-  const C3t3 c3t3 = CGAL::make_bcc_mesh_3(input, BP::max_depth(depth));
+  const C3t3 c3t3 = CGAL::make_bcc_mesh_3(input, BP::max_depth(depth).grading(false));
   EXPECT_TRUE(BI::is_valid_c3t3(c3t3, &why)) << c.name << ": " << why;
 
   const double inside = CGAL::BCC_mesh_3::volume(c3t3, 1);
@@ -423,17 +423,29 @@ TEST_P(Degenerate, valid_meshes_with_the_right_volume)
   EXPECT_GT(min_angle, 0.) << c.name;
 
   // both sides: valid, and the outside part fills the rest of the box
-  const Soup both = CGAL::BCC_mesh_3::make_tetrahedron_soup(input, BP::max_depth(depth).domain(Domain::BOTH));
+  Statistics both_stats;
+  const Soup both = CGAL::BCC_mesh_3::make_tetrahedron_soup(
+    input, BP::max_depth(depth).grading(false).domain(Domain::BOTH).statistics(&both_stats));
   EXPECT_TRUE(BI::is_valid_tetrahedron_soup(both, &why)) << c.name << ": " << why;
   check_soup_topology(both, 2);
   EXPECT_NEAR(CGAL::BCC_mesh_3::volume(both, 1), inside, 1e-9 * input_volume) << c.name;
   EXPECT_NEAR(CGAL::BCC_mesh_3::volume(both, 2), box_volume_of(both) - inside, 1e-9 * box_volume_of(both)) << c.name;
-  EXPECT_GE(CGAL::BCC_mesh_3::dihedral_statistics(both).min, CGAL::BCC_mesh_3::internal::certified_min_dihedral_deg(
-                                                                 BI::Mesher_settings{0.2, depth, Domain::BOTH}))
-    << c.name;
+  EXPECT_GE(CGAL::BCC_mesh_3::dihedral_statistics(both).min, both_stats.certified_min_dihedral_deg) << c.name;
+
+  // The graded lattice on the same input: valid, closed, within its bound; the lambda snap of coarse
+  // nodes costs some volume there (a snap moves the surface by up to lambda of a coarse edge).
+  Statistics graded_stats;
+  const Soup graded =
+    CGAL::BCC_mesh_3::make_tetrahedron_soup(input, BP::max_depth(depth).domain(Domain::BOTH).statistics(&graded_stats));
+  EXPECT_TRUE(BI::is_valid_tetrahedron_soup(graded, &why)) << c.name << " (graded): " << why;
+  check_soup_topology(graded, 1);
+  check_soup_topology(graded, 2);
+  EXPECT_NEAR(CGAL::BCC_mesh_3::volume(graded, 1), input_volume, 0.02 * input_volume) << c.name;
+  EXPECT_GE(CGAL::BCC_mesh_3::dihedral_statistics(graded).min, graded_stats.certified_min_dihedral_deg) << c.name;
   std::cout << c.name << " depth " << depth << ": " << c3t3.number_of_cells_in_complex() << " tets, volume "
             << inside << " / " << input_volume << ", min dihedral " << min_angle << ", snapped "
-            << stats.snapped_nodes << ", cut edges " << stats.cut_edges << "\n";
+            << stats.snapped_nodes << ", cut edges " << stats.cut_edges << "; graded volume "
+            << CGAL::BCC_mesh_3::volume(graded, 1) << "\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(BCC_pipeline, Degenerate,
@@ -478,9 +490,9 @@ Snap_run run_by_hand(const Mesh& input, double lambda)
   settings.max_depth = 4;
   BI::BCC_mesher_3<Oracle> mesher(oracle, settings);
   Snap_run r;
-  mesher(PMP::bbox(input), r.soup);
+  mesher(PMP::bbox(input), BI::surface_triangles(input, input.points()), r.soup);
   r.signs = mesher.signs();
-  r.nodes = mesher.lattice().nodes;
+  r.nodes = mesher.lattice_nodes();
   r.snapped = mesher.statistics().snapped_nodes;
   return r;
 }
@@ -543,8 +555,10 @@ void check_tie(double x0, double lambda_tie, std::size_t expected_ties, bool cen
   {
     std::string why;
     EXPECT_TRUE(BI::is_valid_tetrahedron_soup(r->soup, &why)) << why;
-    EXPECT_GE(CGAL::BCC_mesh_3::dihedral_statistics(r->soup).min,
-              BI::certified_min_dihedral_deg(BI::Mesher_settings{lambda_tie, 4, Domain::INSIDE}));
+    BI::Mesher_settings settings;
+    settings.lambda = lambda_tie;
+    settings.max_depth = 4;
+    EXPECT_GE(CGAL::BCC_mesh_3::dihedral_statistics(r->soup).min, BI::certified_min_dihedral_deg(settings));
   }
   // the public path reports the same counts
   Statistics s_tie, s_hair;
@@ -591,23 +605,48 @@ TEST_P(Public_mesh, depth_6_is_valid_and_certified)
   const double error = std::abs(volume - input_volume) / input_volume;
   const double min_angle = CGAL::BCC_mesh_3::dihedral_statistics(c3t3).min;
   EXPECT_LT(error, 0.01);
-  // The proved bound (3.05 deg at lambda 0.2, doc/BCC_mesh_3/certificate.md) must hold; the goal of
-  // 5.71 deg is so far reached by the certificate's enumeration, not by its proof, and a mesh below
-  // the enumeration's minimum would be a case the certificate misses.
-  EXPECT_GT(stats.certified_min_dihedral_deg, 0.);
+  // The default (graded) lattice promises the paper's 5.71 degrees, enforced by the extra snap.
+  EXPECT_GT(stats.certified_min_dihedral_deg, 5.71);
   EXPECT_GE(min_angle, stats.certified_min_dihedral_deg);
-  EXPECT_GT(stats.sampled_min_dihedral_deg, 5.71);
-  EXPECT_GE(min_angle, stats.sampled_min_dihedral_deg - 0.05);
+  EXPECT_GT(stats.octree_leaves, 0u);
 
   std::ostringstream os;
   os << std::fixed << std::setprecision(3) << GetParam() << ": " << c3t3.number_of_cells_in_complex()
      << " tets, min dihedral " << min_angle << " deg (certified " << stats.certified_min_dihedral_deg
-     << ", sampled " << stats.sampled_min_dihedral_deg << "), volume error " << std::setprecision(4) << 100 * error << " %, snapped " << stats.snapped_nodes
-     << ", steiner " << stats.steiner_points << "; times (s):" << std::setprecision(3);
+     << "), volume error " << std::setprecision(4) << 100 * error << " %, snapped " << stats.snapped_nodes
+     << " + " << stats.angle_bound_snapped_nodes << " (farthest " << stats.max_angle_bound_snap_distance
+     << " of an edge), steiner " << stats.steiner_points << "; times (s):" << std::setprecision(3);
   for(const auto& t : stats.timings_s)
     os << " " << t.first << " " << t.second;
   os << "; total " << timer.time();
   std::cout << os.str() << std::endl;
+}
+
+// The two uniform-boundary modes (soup path: the C3T3 is covered above): valid, conforming, closed,
+// above their certified 10 degrees, and the volume of the input.
+TEST_P(Public_mesh, depth_6_uniform_surface_and_no_grading_are_valid_and_certified)
+{
+  const std::string path = data_dir() + "/meshes/" + GetParam() + ".off";
+  const Mesh input = read_mesh(path);
+  const double input_volume = PMP::volume(input);
+  for(const bool grading : {true, false})
+  {
+    Statistics stats;
+    const Soup soup = CGAL::BCC_mesh_3::make_tetrahedron_soup(
+      input, BP::max_depth(6).uniform_surface(true).grading(grading).statistics(&stats));
+    const char* mode = grading ? "uniform surface" : "no grading";
+    std::string why;
+    EXPECT_TRUE(BI::is_valid_tetrahedron_soup(soup, &why)) << mode << ": " << why;
+    check_soup_topology(soup, 1);
+    EXPECT_GE(stats.certified_min_dihedral_deg, 10.) << mode;
+    const double min_angle = CGAL::BCC_mesh_3::dihedral_statistics(soup).min;
+    EXPECT_GT(min_angle, stats.certified_min_dihedral_deg) << mode;
+    const double error = std::abs(CGAL::BCC_mesh_3::volume(soup, 1) - input_volume) / input_volume;
+    EXPECT_LT(error, 0.01) << mode;
+    std::cout << GetParam() << " " << mode << ": " << std::count(soup.subdomain_indices.begin(), soup.subdomain_indices.end(), 1)
+              << " tets, min dihedral " << min_angle << ", volume error " << 100 * error << " %, extra snaps "
+              << stats.angle_bound_snapped_nodes << " (farthest " << stats.max_angle_bound_snap_distance << ")\n";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(BCC_pipeline, Public_mesh,

@@ -48,11 +48,19 @@ struct Statistics
   std::size_t lattice_nodes = 0;      ///< BCC lattice nodes
   std::size_t lattice_tetrahedra = 0; ///< BCC lattice tetrahedra
   std::size_t cut_edges = 0;          ///< lattice edges crossed by the surface, before snapping
-  std::size_t snapped_nodes = 0;      ///< nodes whose sign snapping set to zero
+  std::size_t octree_leaves = 0;      ///< leaves of the octree (0 without grading: no octree is built)
+  std::size_t snapped_nodes = 0;      ///< nodes whose sign the lambda snap set to zero
+  /// nodes whose sign the extra snap for the angle bound set to zero
+  std::size_t angle_bound_snapped_nodes = 0;
+  /// largest distance, as a fraction of its lattice edge, from a node of the extra snap to the cut point
+  /// that made it snap: how far from the surface a node treated as on it lies
+  double max_angle_bound_snap_distance = 0;
   std::size_t steiner_points = 0;     ///< vertices added inside cut lattice tetrahedra
-  double certified_min_dihedral_deg = 0; ///< angle bound proved by `bcc_angle_bound --certify` for these settings
-  /// smallest angle `bcc_angle_bound` attains by sampling for these settings: no proved bound can be higher
-  double sampled_min_dihedral_deg = 0;
+  /// accepted vertex moves of the boundary smoothing, summed over its iterations
+  std::size_t smoothing_moves = 0;
+  /// angle bound every output tetrahedron of the domain is proved to exceed: the enforced `angle_bound`,
+  /// or with `angle_bound(0)` what the certificate proved for the stencils alone (0 if nothing)
+  double certified_min_dihedral_deg = 0;
   std::vector<std::pair<std::string, double> > timings_s; ///< (stage, wall seconds) in pipeline order
   /// `true` if the node signs came from the generalized winding number, `false` if from the exact
   /// `Side_of_triangle_mesh` (see the named parameter `inside_test`)

@@ -187,7 +187,7 @@ unspecified_type max_depth(int value);
 
 /// \ingroup PkgBCCMesh3Ref
 /// \brief sets the coarsest octree level allowed for a leaf that touches the surface.
-/// Type `int`, default `2`; at most `max_depth`.
+/// Type `int`, default `2`; in \f$[0, \mathrm{max\_depth}]\f$.
 unspecified_type min_depth(int value);
 
 /// \ingroup PkgBCCMesh3Ref
@@ -208,15 +208,31 @@ unspecified_type uniform_surface(bool value);
 unspecified_type grading(bool value);
 
 /// \ingroup PkgBCCMesh3Ref
+/// \brief sets the angle bound (degrees) that every output tetrahedron's dihedral angles exceed: a cut
+/// lattice tetrahedron whose pieces would not all exceed it gets extra snaps (its node nearest to a cut
+/// point is moved onto the surface) until they do. Larger bounds cost surface fidelity.
+/// Type `double`, default `5.72` for the graded lattice (the paper's adaptive-surface promise of
+/// 5.71 degrees) and `10` with `uniform_surface(true)` or `grading(false)` (its uniform-boundary
+/// promise); valid range \f$[0, 40]\f$, where `0` turns the extra snap off (the stencils alone: best
+/// fidelity, with a proved bound only on the uniform lattice, see `Statistics::certified_min_dihedral_deg`).
+unspecified_type angle_bound(double value);
+
+/// \ingroup PkgBCCMesh3Ref
 /// \brief selects which side of the surface is meshed.
 /// Type `CGAL::BCC_mesh_3::Domain`, default `CGAL::BCC_mesh_3::Domain::INSIDE`.
 unspecified_type domain(CGAL::BCC_mesh_3::Domain value);
 
 /// \ingroup PkgBCCMesh3Ref
-/// \brief if `true`, the boundary vertices are smoothed after the stencils are applied; the number
-/// of smoothing iterations is \cgal's named parameter `number_of_iterations`.
+/// \brief if `true`, the vertices on the domain boundary are smoothed and projected toward the input
+/// after the stencils are applied; a move is kept only if the smallest dihedral angle around the vertex
+/// does not decrease and stays at or above the certified bound (doc/BCC_mesh_3/smoothing.md).
 /// Type `bool`, default `true`.
 unspecified_type smoothing(bool value);
+
+/// \ingroup PkgBCCMesh3Ref
+/// \brief sets the number of boundary smoothing iterations (0 is the same as `smoothing(false)`).
+/// Type `int`, default `3`; must not be negative.
+unspecified_type smoothing_iterations(int value);
 
 /// \ingroup PkgBCCMesh3Ref
 /// \brief sets the number of threads the mesher may use.

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Tests of the command-line tool bcc_mesh_3 (examples/BCC_mesh_3/bcc_mesh_3.cpp), as users script against it:
 # - a run on the default input writes the .mesh and the JSON report with the documented keys, and .vtu works;
+# - .msh and .node/.ele hold the counts of the report, which carries the quality and Hausdorff figures; --no-smooth
+#   turns the smoothing off, --histogram writes the SVG;
 # - every rejected input or option exits non-zero (1 input, 2 usage) with one error line naming the file (plus the
 #   usage line for usage errors), and leaves no output file and no temporary behind.
 #
@@ -27,9 +29,9 @@ fail() {
 
 # ------------------------------------------------------------------------------------------------ success
 
-report_keys=(vertices tets min_dihedral_deg max_dihedral_deg timings_s certified_min_dihedral_deg sampled_min_dihedral_deg input lambda
-             inside_test
-             max_depth domain lattice_nodes lattice_tets cut_edges snapped_nodes steiner_points)
+report_keys=(vertices tets min_dihedral_deg max_dihedral_deg timings_s certified_min_dihedral_deg input lambda inside_test
+             max_depth min_depth flatness uniform_surface grading angle_bound_deg octree_leaves
+             angle_bound_snapped_nodes max_angle_bound_snap_distance domain lattice_nodes lattice_tets cut_edges snapped_nodes steiner_points)
 
 check_report() {
   local json=$1 mesh=$2
@@ -84,6 +86,46 @@ rc=$?
 head -c 200 x.vtu 2>/dev/null | grep -q "<VTKFile" || fail ".vtu output: x.vtu missing or not a VTK file"
 [[ ! -s stdout.txt ]] || fail "--quiet: stdout not empty"
 check_no_temporaries ".vtu output"
+
+# --------------------------------------------------------------------------- smoothing, quality report, exports
+# .msh and .node/.ele hold what the report counts; the report carries the quality figures; --no-smooth turns the
+# smoothing off (and the surface is then farther from the input); the SVG is written.
+"${cli}" --max-depth 4 -o s.msh --report s.json --histogram s.svg --quiet >stdout.txt 2>stderr.txt
+rc=$?
+[[ ${rc} -eq 0 ]] || fail ".msh + histogram: exit ${rc}: $(cat stderr.txt)"
+[[ ! -s stderr.txt ]] || fail ".msh + histogram: stderr is not a terminal, yet: $(cat stderr.txt)"
+grep -q "</svg>" s.svg 2>/dev/null || fail "--histogram: s.svg missing or unfinished"
+"${cli}" --max-depth 4 -o n.node --report n.json --no-smooth --quiet >stdout.txt 2>stderr.txt
+rc=$?
+[[ ${rc} -eq 0 ]] || fail ".node + --no-smooth: exit ${rc}: $(cat stderr.txt)"
+[[ -s n.node && -s n.ele ]] || fail ".node output: n.node or n.ele missing"
+"${cli}" --max-depth 4 --smooth-iterations 1 --quiet >stdout.txt 2>stderr.txt || fail "--smooth-iterations 1: exit $?"
+if command -v python3 >/dev/null 2>&1 && [[ -s s.json && -s n.json ]]; then
+  python3 - s.json n.json s.msh n.node n.ele <<'EOF' || fail "smoothing/quality report or .msh/.node content check failed"
+import json, sys
+smooth, rough = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+for key in ["hausdorff_mean", "hausdorff_max", "hausdorff_mesh_to_input_mean", "hausdorff_input_to_mesh_max",
+            "boundary_dihedral_min_deg", "boundary_triangle_angle_min_deg", "radius_ratio_min", "relative_volume_error",
+            "smoothing_moves", "dihedral_histogram"]:
+    assert key in smooth, "missing key " + key
+for name in ["dihedral", "boundary_dihedral", "boundary_triangle_angle"]:
+    h, per = smooth[name + "_histogram"], (3 if name == "boundary_triangle_angle" else 6)
+    assert len(h) == 180 and sum(h) == per * smooth[name + "_count"] > 0, name + " histogram does not add up"
+assert smooth["smoothing"] is True and smooth["smoothing_moves"] > 0 and "smooth" in smooth["timings_s"]
+assert rough["smoothing"] is False and rough["smoothing_moves"] == 0 and "smooth" not in rough["timings_s"]
+assert smooth["hausdorff_mean"] < rough["hausdorff_mean"], "smoothing did not bring the surface closer"
+assert smooth["min_dihedral_deg"] >= smooth["certified_min_dihedral_deg"], "smoothing broke the angle bound"
+assert smooth["tets"] == rough["tets"] and smooth["vertices"] == rough["vertices"], "smoothing changed the mesh"
+msh = open(sys.argv[3]).read().split("\n")
+assert msh[0] == "$MeshFormat" and msh[1] == "2.2 0 8", "not a Gmsh 2.2 ASCII file"
+assert int(msh[msh.index("$Nodes") + 1]) == smooth["vertices"], ".msh node count differs from the report"
+elements = msh[msh.index("$Elements") + 2:msh.index("$EndElements")]
+assert sum(1 for line in elements if line.split()[1] == "4") == smooth["tets"], ".msh tetrahedron count differs"
+assert int(open(sys.argv[4]).readline().split()[0]) == rough["vertices"], ".node count differs from the report"
+assert int(open(sys.argv[5]).readline().split()[0]) == rough["tets"], ".ele count differs from the report"
+EOF
+fi
+check_no_temporaries "smoothing and exports"
 
 # ------------------------------------------------------------------------------------------------ failures
 
@@ -174,6 +216,9 @@ expect_failure "unknown flag" 2 open.off open.off --frobnicate
 expect_failure "missing flag value" 2 open.off open.off --lambda
 expect_failure "two inputs" 2 open.off open.off flat.off
 expect_failure "unknown output extension" 2 out/o.xyz --max-depth 2 -o out/o.xyz
+expect_failure "negative smoothing iterations" 2 bcc_default_surface.off --smooth-iterations -1
+expect_failure "non-numeric smoothing iterations" 2 bcc_default_surface.off --smooth-iterations many
+expect_failure "histogram not .svg" 2 bcc_default_surface.off --histogram out/h.png
 expect_failure "output folder missing" 1 nowhere/o.mesh --max-depth 2 -o nowhere/o.mesh
 expect_failure "report folder missing" 1 nowhere/r.json --max-depth 2 --report nowhere/r.json
 mkdir -p out_is_a_directory.mesh

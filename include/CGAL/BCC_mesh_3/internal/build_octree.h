@@ -20,6 +20,9 @@
 //     - the flatness f = max_{i,j} |n_i - n_j| of eq. (1) over the unit normals of the overlapping
 //       triangles exceeds `flatness`,
 //     - an overlapping triangle is larger than the cell (its longest edge is longer than the cell side),
+//     - the cell touches the boundary of the cube: the surface then meets only finest cells there, as in
+//       the uniform lattice, so no node on the cube's boundary is ever cut, snapped or moved (the
+//       box-filling output keeps its convex hull, which the C3T3 needs),
 //   up to `max_depth`. Cells that do not touch the surface stay leaves, so the tree coarsens inwards.
 //   `grading == false` gives the full tree at `max_depth`.
 //   Why no AABB tree: the candidates of a cell are the triangles that overlap its parent, so a child
@@ -287,8 +290,16 @@ void build_octree(const TriangleRange& triangles, const Bbox_3& bbox, const Octr
   for(const auto& t : triangles)
   {
     Triangle_data d;
-    const Epick::Point_3 p(t[0][0], t[0][1], t[0][2]), q(t[1][0], t[1][1], t[1][2]),
-                         r(t[2][0], t[2][1], t[2][2]);
+    // Start at the lexicographically smallest corner (a rotation keeps the orientation), so that the
+    // rounded normal, hence the refinement, does not depend on where the input starts its faces.
+    int first = 0;
+    for(int i = 1; i < 3; ++i)
+      if(std::lexicographical_compare(&t[i][0], &t[i][0] + 3, &t[first][0], &t[first][0] + 3))
+        first = i;
+    const auto& t0 = t[first];
+    const auto& t1 = t[(first + 1) % 3];
+    const auto& t2 = t[(first + 2) % 3];
+    const Epick::Point_3 p(t0[0], t0[1], t0[2]), q(t1[0], t1[1], t1[2]), r(t2[0], t2[1], t2[2]);
     d.triangle = Epick::Triangle_3(p, q, r);
     d.bbox = p.bbox() + q.bbox() + r.bbox();
     const double u[3] = {q.x() - p.x(), q.y() - p.y(), q.z() - p.z()};
@@ -317,12 +328,20 @@ void build_octree(const TriangleRange& triangles, const Bbox_3& bbox, const Octr
   }
 
   const double finest = octree.cube_side / double(octree.finest_per_side());
+  const auto touches_cube_boundary = [&](std::size_t c) {
+    const Octree_cell& cell = octree.cells[c];
+    const std::int64_t size = octree.cell_size(cell.depth), n = std::int64_t(octree.finest_per_side());
+    for(int i = 0; i < 3; ++i)
+      if(cell.min[i] == 0 || std::int64_t(cell.min[i]) + size == n)
+        return true;
+    return false;
+  };
   const auto should_split = [&](std::size_t c) {
     const int d = octree.cells[c].depth;
     const std::vector<std::uint32_t>& ids = candidates[d];
     if(ids.empty() || d >= max_depth)
       return false;
-    if(d < settings.min_depth || settings.uniform_surface)
+    if(d < settings.min_depth || settings.uniform_surface || touches_cube_boundary(c))
       return true;
     if(settings.split_faces_larger_than_cell)
     {

@@ -6,8 +6,11 @@
 #ifndef CGAL_BCC_MESH_3_INTERNAL_CERTIFIED_BOUNDS_H
 #define CGAL_BCC_MESH_3_INTERNAL_CERTIFIED_BOUNDS_H
 
-// Minimum dihedral angles proved by `bcc_angle_bound --certify` (interval branch and bound over
-// every lattice tetrahedron class, sign pattern and cut position) for the mesher's rules. The
+// The angle bound the mesher can promise for its settings. With the extra snap (angle_bound > 0, the
+// default) it is the bound itself: snap_for_angle_bound.h proves it per tetrahedron. Without it
+// (angle_bound = 0: the stencils alone, best surface fidelity) it is what `bcc_angle_bound --lattice uniform
+// --angle-bound 0 --certify` proved by interval branch and bound over every sign pattern and cut position of
+// the uniform lattice, tabulated below; nothing is proved for the graded lattices without the extra snap. The
 // configurations allowed for a lambda are a subset of those for any smaller lambda, so a bound
 // proved for a lambda holds for every larger one.
 // Regenerate with benchmark/BCC_mesh_3/Certificate/make_certified_bounds.sh.
@@ -60,10 +63,10 @@ inline const Certified_bound* bound_row(const Mesher_settings& s)
   return row;
 }
 
-// Proved bound for the settings: a bound proved for a smaller lambda holds for a larger one (its
-// configurations are a subset), so the best proved bound among tabulated lambdas not above the
-// setting; 0 when lambda is below every tabulated value.
-inline double certified_min_dihedral_deg(const Mesher_settings& s)
+// Proved bound of the stencils alone on the uniform lattice: a bound proved for a smaller lambda holds
+// for a larger one (its configurations are a subset), so the best proved bound among tabulated lambdas
+// not above the setting; 0 when lambda is below every tabulated value.
+inline double stencils_certified_min_dihedral_deg(const Mesher_settings& s)
 {
   std::size_t n = 0;
   const Certified_bound* table = certified_bound_table(n);
@@ -79,12 +82,21 @@ inline double certified_min_dihedral_deg(const Mesher_settings& s)
   return bound;
 }
 
-// The sampled minimum at the largest tabulated lambda not above the setting (0 if none): what the
-// enumeration attains there, so no proved bound for that lambda can exceed it.
-inline double sampled_min_dihedral_deg(const Mesher_settings& s)
+// The stencils' sampled minimum on the uniform lattice at the largest tabulated lambda not above the
+// setting (0 if none): what the enumeration attains there, so no proved bound for it can exceed it.
+inline double stencils_sampled_min_dihedral_deg(const Mesher_settings& s)
 {
   const Certified_bound* row = bound_row(s);
   return row ? (s.domain == Domain::INSIDE ? row->sampled_inside_deg : row->sampled_both_deg) : 0.;
+}
+
+// What Statistics::certified_min_dihedral_deg reports.
+inline double certified_min_dihedral_deg(const Mesher_settings& s)
+{
+  const double bound = angle_bound_deg(s);
+  if(bound > 0)
+    return bound;
+  return s.lattice_mode() == Lattice_mode::UNIFORM ? stencils_certified_min_dihedral_deg(s) : 0.;
 }
 
 } // namespace internal

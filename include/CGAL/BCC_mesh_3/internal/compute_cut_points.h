@@ -48,8 +48,8 @@ struct Cut_points
   }
 };
 
-template <class Oracle>
-void compute_cut_points(const Bcc_lattice& lattice, const std::vector<std::int8_t>& signs,
+template <class Lattice, class Oracle>
+void compute_cut_points(const Lattice& lattice, const std::vector<std::int8_t>& signs,
                         const Oracle& oracle, Cut_points& cuts)
 {
   cuts.keys.clear();

@@ -18,8 +18,8 @@ namespace CGAL {
 namespace BCC_mesh_3 {
 namespace internal {
 
-template <class Oracle>
-void compute_signs(const Bcc_lattice& lattice, const Oracle& oracle, std::vector<std::int8_t>& signs)
+template <class Lattice, class Oracle>
+void compute_signs(const Lattice& lattice, const Oracle& oracle, std::vector<std::int8_t>& signs)
 {
   signs.resize(lattice.nodes.size());
   for(std::size_t i = 0; i < lattice.nodes.size(); ++i)

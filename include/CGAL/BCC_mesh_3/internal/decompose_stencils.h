@@ -20,7 +20,9 @@
 #include <CGAL/assertions.h>
 #include <CGAL/enum.h>
 
+#include <algorithm>
 #include <array>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -141,28 +143,94 @@ inline int subdomain_of_side(bool inside, Domain domain)
   return domain == Domain::INSIDE ? 0 : outside_subdomain_index;
 }
 
-// Writes the output soup: lattice nodes, then the surviving cut points, then Steiner points.
-template <class Oracle, class Point_3>
-void decompose_stencils(const Bcc_lattice& lattice, const std::vector<std::int8_t>& signs,
-                        const Cut_points& cuts, const Oracle& oracle, Domain domain,
-                        Tetrahedron_soup<Point_3>& soup, std::size_t& steiner_points)
+// Where a cut point lies: the lattice edge's inside end moved by the crossing parameter. The guard
+// (snap_for_angle_bound.h) and the output use this one expression, so both see the same doubles.
+template <class Lattice>
+Coord3 cut_point_coordinates(const Lattice& lattice, const Cut_edge& c)
 {
-  constexpr std::size_t none = (std::numeric_limits<std::size_t>::max)();
+  const double t = c.crossing.t();
+  const Coord3& p = lattice.nodes[c.inside];
+  const Coord3& q = lattice.nodes[c.outside];
+  return {p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]), p[2] + t * (q[2] - p[2])};
+}
+
+// One cut lattice tetrahedron with its corners, cut points (local ids 4-9), Steiner slot (10) and the
+// decomposition the mesher takes for it.
+struct Cut_tet
+{
+  static constexpr std::size_t no_cut = (std::numeric_limits<std::size_t>::max)();
+  std::array<int, 4> signs;
+  std::array<Coord3, 11> pos;
+  std::array<std::size_t, 6> edge_cut; // index into Cut_points::edges, or no_cut
+  const stencil::Stencil* stencil = nullptr;
+  Chosen_decomposition decomposition;
+};
+
+// Decomposes lattice tetrahedron `tet`, whose sign pattern `s` is a cut pattern: face diagonals by the
+// exact face-local rule, then choose_decomposition on the cut points' coordinates.
+template <class Lattice>
+void decompose_cut_tet(const Lattice& lattice, const std::array<Node_id, 4>& tet, const std::array<int, 4>& s,
+                       const Cut_points& cuts, Cut_tet& ct)
+{
+  ct.signs = s;
+  for(int i = 0; i < 4; ++i)
+    ct.pos[i] = lattice.nodes[tet[i]];
+  for(int e = 0; e < 6; ++e)
+  {
+    const int i = stencil::edge_ends[e][0], j = stencil::edge_ends[e][1];
+    ct.edge_cut[e] = Cut_tet::no_cut;
+    if(s[i] * s[j] < 0)
+    {
+      ct.edge_cut[e] = cuts.find(tet[i], tet[j]);
+      ct.pos[4 + e] = cut_point_coordinates(lattice, cuts.edges[ct.edge_cut[e]]);
+    }
+  }
+  const auto compare = [&](int lone, int b0, int b1) {
+    const bool from_inside = s[lone] > 0;
+    return compare_positions(cuts.edges[ct.edge_cut[stencil::cut_vertex(lone, b0) - 4]].crossing, from_inside,
+                             cuts.edges[ct.edge_cut[stencil::cut_vertex(lone, b1) - 4]].crossing, from_inside);
+  };
+  const auto global_id = [&](int i) { return tet[i]; };
+  ct.stencil = &stencil::find_stencil(s, face_diagonal_bits(s, compare, global_id));
+  ct.decomposition = choose_decomposition(*ct.stencil, ct.pos);
+}
+
+// The decomposition of a cut lattice tetrahedron as stage 5b last examined it, kept so that stage 6 does
+// not decompose it again; `tet` orders the list.
+struct Decided_tet
+{
+  std::uint32_t tet;
+  Chosen_decomposition decomposition;
+  Coord3 steiner_point;
+};
+
+template <class Lattice>
+std::array<int, 4> tet_signs(const Lattice& lattice, std::size_t t, const std::vector<std::int8_t>& signs)
+{
+  const std::array<Node_id, 4>& tet = lattice.tets[t];
+  return {signs[tet[0]], signs[tet[1]], signs[tet[2]], signs[tet[3]]};
+}
+
+// Writes the output soup: lattice nodes, then the surviving cut points, then Steiner points. A cut
+// tetrahedron listed in `decided` (sorted by tetrahedron) takes the decomposition given there.
+template <class Lattice, class Oracle, class Point_3>
+void decompose_stencils(const Lattice& lattice, const std::vector<std::int8_t>& signs,
+                        const Cut_points& cuts, const std::vector<Decided_tet>& decided, const Oracle& oracle,
+                        Domain domain, Tetrahedron_soup<Point_3>& soup, std::size_t& steiner_points)
+{
   soup.points.clear();
   soup.points.reserve(lattice.nodes.size() + cuts.edges.size());
   for(const Coord3& p : lattice.nodes)
     soup.points.emplace_back(p[0], p[1], p[2]);
-  std::vector<std::size_t> cut_vertex(cuts.edges.size(), none);
+  std::vector<std::size_t> cut_vertex(cuts.edges.size(), Cut_tet::no_cut);
   for(std::size_t e = 0; e < cuts.edges.size(); ++e)
   {
     const Cut_edge& c = cuts.edges[e];
     if(signs[c.inside] > 0 && signs[c.outside] < 0)
     {
-      const double t = c.crossing.t();
-      const Coord3& p = lattice.nodes[c.inside];
-      const Coord3& q = lattice.nodes[c.outside];
       cut_vertex[e] = soup.points.size();
-      soup.points.emplace_back(p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]), p[2] + t * (q[2] - p[2]));
+      const Coord3 p = cut_point_coordinates(lattice, c);
+      soup.points.emplace_back(p[0], p[1], p[2]);
     }
   }
 
@@ -172,11 +240,12 @@ void decompose_stencils(const Bcc_lattice& lattice, const std::vector<std::int8_
   soup.subdomain_indices.reserve(soup.tetrahedra.capacity());
   steiner_points = 0;
 
-  for(const std::array<Node_id, 4>& tet : lattice.tets)
+  Cut_tet ct;
+  std::size_t next_decided = 0;
+  for(std::size_t ti = 0; ti < lattice.tets.size(); ++ti)
   {
-    std::array<int, 4> s;
-    for(int i = 0; i < 4; ++i)
-      s[i] = signs[tet[i]];
+    const std::array<Node_id, 4>& tet = lattice.tets[ti];
+    const std::array<int, 4> s = tet_signs(lattice, ti, signs);
     if(!stencil::is_cut_pattern(s))
     {
       bool inside = std::find(s.begin(), s.end(), 1) != s.end();
@@ -194,38 +263,25 @@ void decompose_stencils(const Bcc_lattice& lattice, const std::vector<std::int8_
       continue;
     }
 
-    std::array<Coord3, 11> pos;
+    while(next_decided < decided.size() && decided[next_decided].tet < ti)
+      ++next_decided;
+    const bool known = next_decided < decided.size() && decided[next_decided].tet == ti;
     std::array<std::size_t, 11> global;
     for(int i = 0; i < 4; ++i)
-    {
-      pos[i] = lattice.nodes[tet[i]];
       global[i] = tet[i];
-    }
-    std::array<std::size_t, 6> edge_cut;
     for(int e = 0; e < 6; ++e)
     {
       const int i = stencil::edge_ends[e][0], j = stencil::edge_ends[e][1];
-      edge_cut[e] = none;
       if(s[i] * s[j] < 0)
-      {
-        edge_cut[e] = cuts.find(tet[i], tet[j]);
-        global[4 + e] = cut_vertex[edge_cut[e]];
-        const Point_3& p = soup.points[global[4 + e]];
-        pos[4 + e] = {p.x(), p.y(), p.z()};
-      }
+        global[4 + e] = cut_vertex[cuts.find(tet[i], tet[j])];
     }
-    const auto compare = [&](int lone, int b0, int b1) {
-      const bool from_inside = s[lone] > 0;
-      return compare_positions(cuts.edges[edge_cut[stencil::cut_vertex(lone, b0) - 4]].crossing, from_inside,
-                               cuts.edges[edge_cut[stencil::cut_vertex(lone, b1) - 4]].crossing, from_inside);
-    };
-    const auto global_id = [&](int i) { return tet[i]; };
-    const stencil::Stencil& st = stencil::find_stencil(s, face_diagonal_bits(s, compare, global_id));
-    const Chosen_decomposition d = choose_decomposition(st, pos);
+    if(!known)
+      decompose_cut_tet(lattice, tet, s, cuts, ct);
+    const Chosen_decomposition& d = known ? decided[next_decided].decomposition : ct.decomposition;
     if(d.uses_steiner)
     {
       global[stencil::steiner_vertex] = soup.points.size();
-      const Coord3& c = pos[stencil::steiner_vertex];
+      const Coord3& c = known ? decided[next_decided].steiner_point : ct.pos[stencil::steiner_vertex];
       soup.points.emplace_back(c[0], c[1], c[2]);
       ++steiner_points;
     }

@@ -8,6 +8,9 @@
 
 #include <CGAL/BCC_mesh_3/internal/types.h>
 
+#include <CGAL/FPU.h>
+#include <CGAL/Interval_nt.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -28,37 +31,57 @@ constexpr int tet_edge_faces[6][2] = {{2, 3}, {1, 3}, {1, 2}, {0, 3}, {0, 2}, {0
 // sign points the same way (inward or outward) for every face of a positively oriented tetrahedron.
 constexpr double face_normal_sign[4] = {1., -1., 1., -1.};
 
+template <class V>
+V vector_cross(const V& a, const V& b)
+{
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+template <class V>
+auto vector_dot(const V& a, const V& b) -> decltype(a[0] * b[0])
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+// Six times the signed volume of p0p1p2p3 and its face normals n_0..n_3 (see face_normal_sign), in
+// the number type NT: double to measure, intervals to decide.
+template <class NT>
+struct Tet_normals
+{
+  NT six_volume;
+  std::array<std::array<NT, 3>, 4> n;
+};
+
+template <class NT, class Coord3>
+Tet_normals<NT> tet_normals(const Coord3& p0, const Coord3& p1, const Coord3& p2, const Coord3& p3)
+{
+  using V = std::array<NT, 3>;
+  auto sub = [](const Coord3& a, const Coord3& b) -> V {
+    return {NT(double(a[0])) - NT(double(b[0])), NT(double(a[1])) - NT(double(b[1])),
+            NT(double(a[2])) - NT(double(b[2]))};
+  };
+  const V e01 = sub(p1, p0), e02 = sub(p2, p0), e03 = sub(p3, p0);
+  const V e12 = sub(p2, p1), e13 = sub(p3, p1);
+  return {vector_dot(vector_cross(e01, e02), e03),
+          {vector_cross(e12, e13), vector_cross(e02, e03), vector_cross(e01, e03), vector_cross(e01, e02)}};
+}
+
 template <class Coord3>
 std::array<double, 6> dihedral_angles_deg(const Coord3& p0, const Coord3& p1,
                                           const Coord3& p2, const Coord3& p3)
 {
-  using V = std::array<double, 3>;
-  auto sub = [](const Coord3& a, const Coord3& b) -> V {
-    return {double(a[0]) - double(b[0]), double(a[1]) - double(b[1]), double(a[2]) - double(b[2])};
-  };
-  auto cross = [](const V& a, const V& b) -> V {
-    return {a[1]*b[2] - a[2]*b[1], a[2]*b[0] - a[0]*b[2], a[0]*b[1] - a[1]*b[0]};
-  };
-  auto dot = [](const V& a, const V& b) { return a[0]*b[0] + a[1]*b[1] + a[2]*b[2]; };
-
-  const V e01 = sub(p1, p0), e02 = sub(p2, p0), e03 = sub(p3, p0);
-  const V e12 = sub(p2, p1), e13 = sub(p3, p1);
+  const Tet_normals<double> t = tet_normals<double>(p0, p1, p2, p3);
   std::array<double, 6> angles{};
-  if(!(dot(cross(e01, e02), e03) > 0))
+  if(!(t.six_volume > 0))
     return angles;
-
-  // Outward-agnostic face normals n_i of the face opposite vertex i.
-  const std::array<V, 4> n = {cross(e12, e13), cross(e02, e03), cross(e01, e03), cross(e01, e02)};
   // The interior angle between faces k and l is pi minus the angle between consistently signed normals.
   for(int e = 0; e < 6; ++e)
   {
     const int k = tet_edge_faces[e][0], l = tet_edge_faces[e][1];
-    const V& a = n[k];
-    const V& b = n[l];
     const double s = face_normal_sign[k] * face_normal_sign[l];
-    const V c = cross(a, b);
-    const double sin_part = std::sqrt(dot(c, c));
-    const double cos_part = -s * dot(a, b);
+    const std::array<double, 3> c = vector_cross(t.n[k], t.n[l]);
+    const double sin_part = std::sqrt(vector_dot(c, c));
+    const double cos_part = -s * vector_dot(t.n[k], t.n[l]);
     angles[e] = std::atan2(sin_part, cos_part) * (180. / 3.14159265358979323846);
   }
   return angles;
@@ -69,6 +92,37 @@ double min_dihedral_angle_deg(const Coord3& p0, const Coord3& p1, const Coord3& 
 {
   const std::array<double, 6> a = dihedral_angles_deg(p0, p1, p2, p3);
   return *std::min_element(a.begin(), a.end());
+}
+
+// Whether every dihedral angle of p0p1p2p3 is certainly larger than `bound_deg` (in (0, 90)), decided
+// with interval arithmetic on the given doubles: false also when rounding leaves it open. This is the
+// test behind the enforced angle bound, so it must never accept a tetrahedron below the bound.
+// Angle at edge e > bound  <=>  -s n_k.n_l < cos(bound) |n_k| |n_l|, squared when the left side may be positive.
+template <class Coord3>
+bool certainly_above_angle(const Coord3& p0, const Coord3& p1, const Coord3& p2, const Coord3& p3,
+                           double bound_deg)
+{
+  using I = Interval_nt<false>;
+  // cos is computed before the rounding mode changes; glibc rounds it to within one ulp: widen by a few.
+  const double c = std::cos(bound_deg * (3.14159265358979323846 / 180.));
+  Protect_FPU_rounding<true> protect;
+  const I cos_bound(c * (1 - 4e-16), c * (1 + 4e-16));
+  const I cos_bound_sq = cos_bound * cos_bound;
+  const Tet_normals<I> t = tet_normals<I>(p0, p1, p2, p3);
+  if(!(t.six_volume.inf() > 0))
+    return false;
+  for(int e = 0; e < 6; ++e)
+  {
+    const int k = tet_edge_faces[e][0], l = tet_edge_faces[e][1];
+    const I lhs = -(face_normal_sign[k] * face_normal_sign[l]) * vector_dot(t.n[k], t.n[l]);
+    if(lhs.sup() <= 0)
+      continue; // the angle is at least 90 degrees
+    // lhs <= lhs.sup() > 0, so lhs.sup()^2 < cos^2 |n_k|^2 |n_l|^2 suffices (and covers angles near 90).
+    const I top(lhs.sup());
+    if(!((top * top - cos_bound_sq * vector_dot(t.n[k], t.n[k]) * vector_dot(t.n[l], t.n[l])).sup() < 0))
+      return false;
+  }
+  return true;
 }
 
 } // namespace internal

@@ -28,8 +28,10 @@ CGAL_BCC_MESH_3_add_named_parameter(min_depth_t,        min_depth,       min_dep
 CGAL_BCC_MESH_3_add_named_parameter(flatness_t,         flatness,        flatness,        double)                           // 0.1
 CGAL_BCC_MESH_3_add_named_parameter(uniform_surface_t,  uniform_surface, uniform_surface, bool)                             // false
 CGAL_BCC_MESH_3_add_named_parameter(grading_t,          grading,         grading,         bool)                             // true
+CGAL_BCC_MESH_3_add_named_parameter(angle_bound_t,      angle_bound,     angle_bound,     double)                           // 5.72 graded, 10 uniform
 CGAL_BCC_MESH_3_add_named_parameter(domain_t,           domain,          domain,          ::CGAL::BCC_mesh_3::Domain)       // INSIDE
 CGAL_BCC_MESH_3_add_named_parameter(smoothing_t,        smoothing,       smoothing,       bool)                             // true
+CGAL_BCC_MESH_3_add_named_parameter(smoothing_iterations_t, smoothing_iterations, smoothing_iterations, int)               // 3
 CGAL_BCC_MESH_3_add_named_parameter(threads_t,          threads,         threads,         int)                              // 1
 CGAL_BCC_MESH_3_add_named_parameter(statistics_t,       statistics,      statistics,      ::CGAL::BCC_mesh_3::Statistics*)  // nullptr
 CGAL_BCC_MESH_3_add_named_parameter(inside_test_t,      inside_test,     inside_test,     ::CGAL::BCC_mesh_3::Inside_test)  // AUTOMATIC

@@ -1,0 +1,184 @@
+// Copyright (c) 2026 BCC_mesh_3 developers.
+// This file is part of BCC_mesh_3, a CGAL-style package.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Author(s)     : BCC_mesh_3 developers
+//
+// The boundary smoothing (internal/smooth_boundary.h): on the public meshes it lowers the mean and the
+// max two-sided Hausdorff distance and keeps the minimum dihedral angle at or above the certified bound;
+// it moves boundary vertices only, never changes the tetrahedra, and is deterministic.
+
+#include <CGAL/make_bcc_mesh_3.h>
+#include <CGAL/BCC_mesh_3/mesh_quality.h>
+#include <CGAL/BCC_mesh_3/internal/validation.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <iomanip>
+#include <iostream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+typedef CGAL::BCC_mesh_3::Tetrahedron_soup<K::Point_3> Soup;
+namespace BCC = CGAL::BCC_mesh_3;
+namespace BI = CGAL::BCC_mesh_3::internal;
+namespace BP = CGAL::parameters;
+
+Mesh read_mesh(const std::string& path)
+{
+  Mesh m;
+  EXPECT_TRUE(CGAL::IO::read_polygon_mesh(path, m)) << "cannot read " << path;
+  EXPECT_FALSE(m.is_empty()) << path;
+  return m;
+}
+
+std::string public_mesh(const std::string& name)
+{
+  const char* env = std::getenv("BCC_DATA_DIR");
+  return ((env != nullptr && *env != '\0') ? std::string(env) : std::string(BCC_DEFAULT_DATA_DIR)) + "/meshes/" +
+         name + ".off";
+}
+
+// the vertices of the faces between different subdomain indices (the box hull left out)
+std::set<std::size_t> boundary_vertices(const Soup& soup)
+{
+  std::set<std::size_t> result;
+  for(const BI::Face_id f : BI::soup_boundary_faces(soup, true))
+    for(int i = 0; i < 3; ++i)
+      result.insert(soup.tetrahedra[f / 4][BI::face_vertex(int(f % 4), i)]);
+  return result;
+}
+
+// Same tetrahedra and labels; returns the vertices whose position differs.
+std::set<std::size_t> moved_vertices(const Soup& before, const Soup& after)
+{
+  EXPECT_EQ(before.tetrahedra, after.tetrahedra);
+  EXPECT_EQ(before.subdomain_indices, after.subdomain_indices);
+  EXPECT_EQ(before.points.size(), after.points.size());
+  std::set<std::size_t> moved;
+  for(std::size_t v = 0; v < before.points.size() && v < after.points.size(); ++v)
+    if(before.points[v] != after.points[v])
+      moved.insert(v);
+  return moved;
+}
+
+// the smallest dihedral angle of every tetrahedron of the soup, subdomain 0 included
+double min_dihedral_of_all(Soup soup)
+{
+  std::fill(soup.subdomain_indices.begin(), soup.subdomain_indices.end(), 1);
+  return BCC::dihedral_statistics(soup).min;
+}
+
+// ---- the public meshes at the default settings -------------------------------------------------------
+
+class Smoothing_public_mesh : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Smoothing_public_mesh, lowers_mean_and_max_hausdorff_and_keeps_the_bound)
+{
+  const Mesh input = read_mesh(public_mesh(GetParam()));
+  BCC::Statistics stats;
+  const Soup rough = BCC::make_tetrahedron_soup(input, BP::smoothing(false));
+  const Soup smooth = BCC::make_tetrahedron_soup(input, BP::statistics(&stats));
+  std::string why;
+  EXPECT_TRUE(BI::is_valid_tetrahedron_soup(smooth, &why)) << why;
+
+  const std::set<std::size_t> moved = moved_vertices(rough, smooth), boundary = boundary_vertices(rough);
+  EXPECT_FALSE(moved.empty());
+  EXPECT_TRUE(std::includes(boundary.begin(), boundary.end(), moved.begin(), moved.end()))
+    << "a vertex off the domain boundary moved";
+
+  const BCC::Quality_report before = BCC::quality_report(rough, input), after = BCC::quality_report(smooth, input);
+  EXPECT_LT(after.hausdorff.symmetric_mean(), before.hausdorff.symmetric_mean());
+  EXPECT_LT(after.hausdorff.symmetric_max(), before.hausdorff.symmetric_max());
+  EXPECT_GT(stats.certified_min_dihedral_deg, 0.);
+  EXPECT_GE(after.quality.dihedral_angles.min, stats.certified_min_dihedral_deg);
+  EXPECT_GE(after.quality.dihedral_angles.min, before.quality.dihedral_angles.min);
+  // the box-filling tetrahedra (subdomain 0) never get worse than the bound or than they were: the C3T3 needs them
+  EXPECT_GE(min_dihedral_of_all(smooth), (std::min)(stats.certified_min_dihedral_deg, min_dihedral_of_all(rough)));
+
+  double smoothing_s = -1;
+  for(const auto& t : stats.timings_s)
+    if(t.first == "smooth")
+      smoothing_s = t.second;
+  EXPECT_GE(smoothing_s, 0.) << "no 'smooth' stage in the timings";
+
+  std::ostringstream os;
+  os << std::setprecision(4) << GetParam() << ": Hausdorff mean " << before.hausdorff.symmetric_mean() << " -> "
+     << after.hausdorff.symmetric_mean() << ", max " << before.hausdorff.symmetric_max() << " -> "
+     << after.hausdorff.symmetric_max() << " (bbox diagonal); min dihedral " << before.quality.dihedral_angles.min
+     << " -> " << after.quality.dihedral_angles.min << " deg (certified " << stats.certified_min_dihedral_deg
+     << "); " << moved.size() << " of " << boundary.size() << " boundary vertices moved, " << stats.smoothing_moves
+     << " moves in " << smoothing_s << " s";
+  std::cout << os.str() << std::endl;
+}
+
+INSTANTIATE_TEST_SUITE_P(BCC_smoothing, Smoothing_public_mesh,
+                         ::testing::Values("bunny00", "armadillo", "dino", "elephant", "fandisk"),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+
+// ---- options and determinism -------------------------------------------------------------------------
+
+Mesh default_surface() { return read_mesh(BCC_DEFAULT_SURFACE); }
+
+TEST(BCC_smoothing, zero_iterations_is_no_smoothing)
+{
+  const Mesh input = default_surface();
+  const Soup off = BCC::make_tetrahedron_soup(input, BP::max_depth(5).smoothing(false));
+  const Soup zero = BCC::make_tetrahedron_soup(input, BP::max_depth(5).smoothing_iterations(0));
+  const Soup on = BCC::make_tetrahedron_soup(input, BP::max_depth(5));
+  EXPECT_EQ(off.points, zero.points);
+  EXPECT_FALSE(moved_vertices(off, on).empty());
+  EXPECT_THROW(BCC::make_tetrahedron_soup(input, BP::smoothing_iterations(-1)), std::invalid_argument);
+}
+
+TEST(BCC_smoothing, more_iterations_move_more)
+{
+  const Mesh input = default_surface();
+  BCC::Statistics one, three;
+  BCC::make_tetrahedron_soup(input, BP::max_depth(5).smoothing_iterations(1).statistics(&one));
+  BCC::make_tetrahedron_soup(input, BP::max_depth(5).smoothing_iterations(3).statistics(&three));
+  EXPECT_GT(one.smoothing_moves, 0u);
+  EXPECT_GT(three.smoothing_moves, one.smoothing_moves);
+}
+
+TEST(BCC_smoothing, deterministic_for_every_domain)
+{
+  const Mesh input = default_surface();
+  for(const BCC::Domain d : {BCC::Domain::INSIDE, BCC::Domain::OUTSIDE, BCC::Domain::BOTH})
+  {
+    const Soup a = BCC::make_tetrahedron_soup(input, BP::max_depth(5).domain(d));
+    const Soup b = BCC::make_tetrahedron_soup(input, BP::max_depth(5).domain(d));
+    EXPECT_EQ(a.points, b.points);
+    std::string why;
+    EXPECT_TRUE(BI::is_valid_tetrahedron_soup(a, &why)) << why;
+    const Soup rough = BCC::make_tetrahedron_soup(input, BP::max_depth(5).domain(d).smoothing(false));
+    const std::set<std::size_t> moved = moved_vertices(rough, a), boundary = boundary_vertices(rough);
+    EXPECT_TRUE(std::includes(boundary.begin(), boundary.end(), moved.begin(), moved.end()));
+  }
+}
+
+TEST(BCC_smoothing, hausdorff_figures_do_not_change_between_runs)
+{
+  const Mesh input = default_surface();
+  const Soup soup = BCC::make_tetrahedron_soup(input, BP::max_depth(4));
+  const BCC::Hausdorff_distances a = BCC::hausdorff_distances(soup, input, 20000, 7),
+                                 b = BCC::hausdorff_distances(soup, input, 20000, 7);
+  EXPECT_EQ(a.mesh_to_input_max, b.mesh_to_input_max);
+  EXPECT_EQ(a.mesh_to_input_mean, b.mesh_to_input_mean);
+  EXPECT_EQ(a.input_to_mesh_max, b.input_to_mesh_max);
+  EXPECT_EQ(a.input_to_mesh_mean, b.input_to_mesh_mean);
+}
+
+} // namespace
