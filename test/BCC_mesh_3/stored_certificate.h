@@ -24,6 +24,7 @@ struct Stored_case
   double min_inside = -1, min_both = -1;
   double certified_inside = -1, certified_both = -1;
   bool has_certified = false;
+  double snap_inside = 0, snap_both = 0; // farthest extra snap (absent in stencils-alone runs: 0)
 };
 
 struct Stored_run
@@ -33,15 +34,20 @@ struct Stored_run
   double min_inside = -1, min_both = -1;
   bool has_certified = false;
   double certified_inside = -1, certified_both = -1;
+  double angle_bound = 0, snap_inside = 0, snap_both = 0;
   std::vector<Stored_case> cases;
 };
 
-// The stored run; the environment variable BCC_CERTIFICATE_JSON may point to another file (to check a
-// fresh `bcc_angle_bound --certify --json` output before it replaces the stored one).
-inline std::string certificate_path()
+// The stencils-alone run on the uniform lattice at lambda = 0.2 (what certified_bounds.h rests on).
+constexpr const char* stencils_run = "bcc_angle_bound_lambda_0.2.json";
+
+// A stored run in doc/BCC_mesh_3/certificate/; for the stencils-alone run the environment variable
+// BCC_CERTIFICATE_JSON may point to another file (to check a fresh `bcc_angle_bound --certify --json`
+// output before it replaces the stored one).
+inline std::string certificate_path(const std::string& file = stencils_run)
 {
   const char* env = std::getenv("BCC_CERTIFICATE_JSON");
-  if(env != nullptr && *env != '\0')
+  if(file == stencils_run && env != nullptr && *env != '\0')
     return env;
   // BCC_TEST_DATA_DIR is <repo>/test/BCC_mesh_3/data, which need not exist: strip it instead of using "..".
   std::string root = BCC_TEST_DATA_DIR;
@@ -50,7 +56,7 @@ inline std::string certificate_path()
     root.erase(root.size() - suffix.size());
   else
     root += "/../../..";
-  return root + "/doc/BCC_mesh_3/certificate/bcc_angle_bound_lambda_0.2.json";
+  return root + "/doc/BCC_mesh_3/certificate/" + file;
 }
 
 inline bool json_field(const std::string& row, const std::string& key, std::string& value)
@@ -91,12 +97,13 @@ inline bool json_number(const std::string& row, const std::string& key, double& 
   return end != v.c_str();
 }
 
-inline bool read_certificate(Stored_run& run, std::string& error)
+inline bool read_certificate(Stored_run& run, std::string& error, const std::string& file = stencils_run)
 {
-  std::ifstream in(certificate_path());
+  const std::string path = certificate_path(file);
+  std::ifstream in(path);
   if(!in)
   {
-    error = "cannot open " + certificate_path() + " (the stored certificate run)";
+    error = "cannot open " + path + " (the stored certificate run)";
     return false;
   }
   std::stringstream ss;
@@ -105,7 +112,7 @@ inline bool read_certificate(Stored_run& run, std::string& error)
   std::size_t p = text.find("\"cases\"");
   if(p == std::string::npos)
   {
-    error = "no \"cases\" in " + certificate_path();
+    error = "no \"cases\" in " + path;
     return false;
   }
   const std::string header = text.substr(0, p);
@@ -113,12 +120,15 @@ inline bool read_certificate(Stored_run& run, std::string& error)
   if(!json_number(header, "lambda", run.lambda) || !json_number(header, "samples", samples) ||
      !json_number(header, "min_dihedral_deg", run.min_inside) || !json_number(header, "min_dihedral_deg_both", run.min_both))
   {
-    error = "the header of " + certificate_path() + " lacks lambda, samples or the minima";
+    error = "the header of " + path + " lacks lambda, samples or the minima";
     return false;
   }
   run.samples = int(samples);
   run.has_certified = json_number(header, "certified_min_dihedral_deg", run.certified_inside) &&
                       json_number(header, "certified_min_dihedral_deg_both", run.certified_both);
+  json_number(header, "angle_bound_deg", run.angle_bound);
+  json_number(header, "max_snap_distance", run.snap_inside);
+  json_number(header, "max_snap_distance_both", run.snap_both);
   p = text.find("\"class\"", p);
   while(p != std::string::npos)
   {
@@ -133,12 +143,14 @@ inline bool read_certificate(Stored_run& run, std::string& error)
     }
     c.has_certified = json_number(row, "certified_min_dihedral_deg", c.certified_inside) &&
                       json_number(row, "certified_min_dihedral_deg_both", c.certified_both);
+    json_number(row, "max_snap_distance", c.snap_inside);
+    json_number(row, "max_snap_distance_both", c.snap_both);
     run.cases.push_back(c);
     p = next;
   }
   if(run.cases.empty())
   {
-    error = "no case rows in " + certificate_path();
+    error = "no case rows in " + path;
     return false;
   }
   return true;

@@ -23,7 +23,8 @@ namespace C = CGAL::BCC_mesh_3::internal::certificate;
 static int usage(const char* argv0)
 {
   std::cerr << "usage: " << argv0
-            << " [--lambda L] [--samples N] [--json] [--paper] [--certify] [--threads T] [--max-boxes B] [--svg FILE]\n";
+            << " [--lambda L] [--samples N] [--json] [--paper] [--certify] [--threads T] [--max-boxes B] [--svg FILE]"
+               " [--lattice uniform|uniform-surface|graded] [--angle-bound DEG (0: no extra snap)]\n";
   return 2;
 }
 
@@ -43,13 +44,22 @@ int main(int argc, char** argv)
     else if(a == "--json") json = true;
     else if(a == "--svg" && has_value) svg = argv[++i];
     else if(a == "--paper") settings.paper = true;
+    else if(a == "--angle-bound" && has_value) settings.angle_bound = std::atof(argv[++i]);
+    else if(a == "--lattice" && has_value)
+    {
+      const std::string m = argv[++i];
+      if(m == "uniform") settings.mode = CGAL::BCC_mesh_3::internal::Lattice_mode::UNIFORM;
+      else if(m == "uniform-surface") settings.mode = CGAL::BCC_mesh_3::internal::Lattice_mode::UNIFORM_SURFACE;
+      else if(m == "graded") settings.mode = CGAL::BCC_mesh_3::internal::Lattice_mode::GRADED;
+      else return usage(argv[0]);
+    }
     else if(a == "--certify") settings.certify = true;
     else return usage(argv[0]);
   }
   if(!(settings.lambda > 0 && settings.lambda <= 0.5) || settings.samples < 2 || settings.threads < 1 ||
-     settings.max_boxes_per_case < 1)
+     settings.max_boxes_per_case < 1 || settings.angle_bound > CGAL::BCC_mesh_3::internal::max_angle_bound_deg)
   {
-    std::cerr << "bcc_angle_bound: --lambda must lie in (0, 0.5], --samples >= 2, --threads >= 1, --max-boxes >= 1\n";
+    std::cerr << "bcc_angle_bound: --lambda must lie in (0, 0.5], --samples >= 2, --threads >= 1, --max-boxes >= 1, --angle-bound <= 40\n";
     return 2;
   }
   const C::Report report = C::run(settings);

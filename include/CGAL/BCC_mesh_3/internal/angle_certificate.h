@@ -9,12 +9,17 @@
 // The enumeration behind the angle guarantee (paper section 3.2, made complete). For each lattice
 // tetrahedron class, each sign pattern in {+,-,0}^4 and cut positions t in [lambda, 1 - lambda] on
 // each cut edge (what snapping leaves), it runs the mesher's own face rule, stencil table and
-// decomposition choice, and records the minimum dihedral angle of the inside part and of both parts.
+// decomposition choice, then the extra snap for the angle bound exactly as the mesher applies it
+// (snap_for_angle_bound.h: same test, same choice of the node), and records the minimum dihedral angle of
+// the inside part and of both parts, and how far from the surface the extra snap moved a node.
 // Sampling gives the attained minimum; the interval branch and bound gives a proved lower bound over
 // the continuous range. Used by benchmark/BCC_mesh_3/Certificate/bcc_angle_bound.cpp and the tests.
 
+#include <CGAL/BCC_mesh_3/internal/BCC_mesher_3.h>
 #include <CGAL/BCC_mesh_3/internal/build_bcc_lattice.h>
+#include <CGAL/BCC_mesh_3/internal/build_graded_bcc_lattice.h>
 #include <CGAL/BCC_mesh_3/internal/decompose_stencils.h>
+#include <CGAL/BCC_mesh_3/internal/snap_for_angle_bound.h>
 #include <CGAL/BCC_mesh_3/internal/dihedral_angles.h>
 #include <CGAL/BCC_mesh_3/internal/stencil_table.h>
 
@@ -40,7 +45,9 @@ struct Settings
   double lambda = 0.2;
   int samples = 24;       // cut positions per cut edge
   int threads = 2;
-  bool paper = false;     // the paper's reading: inside parts, at most three cut points
+  bool paper = false;     // the paper's reading: inside parts, at most three cut points, no extra snap
+  Lattice_mode mode = Lattice_mode::GRADED; // which classes can be cut
+  double angle_bound = -1;                  // extra snap target; negative: the mode's default, 0: none
   bool certify = false;   // interval branch and bound
   double tolerance_deg = 0.04; // proved bound may lie this far below the sampled minimum
   std::size_t max_boxes_per_case = 60000; // per case; the bound left is still a proof
@@ -54,15 +61,47 @@ struct Tet_class
   bool can_be_cut;
 };
 
-inline std::vector<Tet_class> tet_classes(bool paper)
+inline double angle_bound_of(const Settings& st)
 {
-  const auto regular = lattice_tet_class_shape(Lattice_tet_class::REGULAR);
-  const auto half_pyramid = lattice_tet_class_shape(Lattice_tet_class::BOX_BOUNDARY);
-  if(paper) // the paper's Fig. 11 classes: regular and the small cell's 1-depth-disparity tetrahedron
+  if(st.paper)
+    return 0;
+  return st.angle_bound < 0 ? default_angle_bound_deg(st.mode) : st.angle_bound;
+}
+
+// Classes up to congruence (build_graded_bcc_lattice.h: four shapes). The box-boundary classes are
+// never cut: a leaf touching both the cube's boundary and the surface is at max_depth (build_octree.h),
+// and the surface keeps one finest cell of margin from the cube. Uniform lattice: only regular
+// tetrahedra are cut. Uniform surface: every leaf touching the surface is at max_depth, so a
+// tetrahedron inside a coarser leaf or between two is never cut, but the small cell's half of a
+// 1-depth-disparity face is (its leaf may touch the surface). Graded: every non-box class.
+inline std::vector<Tet_class> tet_classes(const Settings& st)
+{
+  using G = Graded_tet_class;
+  const auto regular = graded_tet_class_shape(G::REGULAR);
+  const auto half_pyramid = graded_tet_class_shape(G::SMALL_FACE_TRANSITION);
+  if(st.paper) // the paper's Fig. 11 classes: regular and the small cell's 1-depth-disparity tetrahedron
     return {{"regular", regular, true}, {"small_cell_transition", half_pyramid, true}};
-  // The box-boundary half pyramids have every corner outside the input's bounding box (one cell of
-  // margin), so they are never cut.
-  return {{"regular", regular, true}, {"box_boundary", half_pyramid, false}};
+  switch(st.mode)
+  {
+  case Lattice_mode::UNIFORM:
+    return {{"regular", regular, true}, {"box_boundary", half_pyramid, false}};
+  case Lattice_mode::UNIFORM_SURFACE:
+    return {{"regular", regular, true},
+            {"small_face_transition", half_pyramid, true},
+            {"edge_midpoint_half", graded_tet_class_shape(G::EDGE_MIDPOINT_HALF), false},
+            {"large_face_transition", graded_tet_class_shape(G::LARGE_FACE_TRANSITION), false}};
+  case Lattice_mode::GRADED:
+  default:
+    return {{"regular", regular, true},
+            {"small_face_transition", half_pyramid, true},
+            {"edge_midpoint_half", graded_tet_class_shape(G::EDGE_MIDPOINT_HALF), true},
+            {"large_face_transition", graded_tet_class_shape(G::LARGE_FACE_TRANSITION), true}};
+  }
+}
+
+inline const char* mode_name(Lattice_mode m)
+{
+  return m == Lattice_mode::UNIFORM ? "uniform" : (m == Lattice_mode::UNIFORM_SURFACE ? "uniform_surface" : "graded");
 }
 
 struct Case_result
@@ -73,6 +112,7 @@ struct Case_result
   double min_inside = 180, min_both = 180;          // sampled
   std::array<double, 6> argmin_inside{}, argmin_both{}; // t per edge (from the inside end), -1 if uncut
   double certified_inside = -1, certified_both = -1;  // proved lower bounds (with --certify)
+  double snap_inside = 0, snap_both = 0; // farthest extra snap (fraction of an edge), domain inside / both
   std::size_t boxes = 0;
   std::array<double, 6> worst_box_lo{}, worst_box_hi{}; // the box holding the smallest proved bound
 };
@@ -80,6 +120,7 @@ struct Case_result
 struct Report
 {
   double min_inside = 180, min_both = 180;
+  double snap_inside = 0, snap_both = 0;
   double certified_inside = -1, certified_both = -1;
   std::vector<Case_result> cases;
 };
@@ -178,22 +219,37 @@ struct Angles
   double inside, both;
 };
 
-// The mesher's decomposition for one configuration, worst over the variants it could take.
-inline Angles evaluate(const Tet_class& c, const std::array<int, 4>& s, const std::array<double, 6>& t)
+struct Outcome
+{
+  double angle;     // smallest dihedral angle of the pieces the domain keeps
+  double max_snap;  // farthest extra snap on the way, fraction of an edge
+};
+
+// The mesher's decomposition and extra snap for one configuration, measured on the domain's pieces
+// (INSIDE or BOTH), worst over the face-diagonal variants it could take. A snapped corner leaves the other cut positions as
+// they are, which is what the mesher sees when it examines the tetrahedron again.
+inline Outcome evaluate(const Tet_class& c, const std::array<int, 4>& s, const std::array<double, 6>& t,
+                        Domain domain, double bound)
 {
   if(!stencil::is_cut_pattern(s))
-  {
-    const double a = min_dihedral_angle_deg(c.shape[0], c.shape[1], c.shape[2], c.shape[3]);
-    return {a, a};
-  }
+    return {min_dihedral_angle_deg(c.shape[0], c.shape[1], c.shape[2], c.shape[3]), 0};
   std::array<Coord3, 11> pos = local_positions(c.shape, s, t);
   const auto compare = [&](int e1, int e2) { return t[e1] < t[e2] ? -1 : (t[e1] > t[e2] ? 1 : 0); };
-  Angles worst{180, 180};
+  Outcome worst{180, 0};
   for(unsigned bits : face_bit_variants(s, compare))
   {
     const Chosen_decomposition d = choose_decomposition(stencil::find_stencil(s, bits), pos);
-    worst.inside = (std::min)(worst.inside, d.min_angle_inside);
-    worst.both = (std::min)(worst.both, (std::min)(d.min_angle_inside, d.min_angle_outside));
+    Outcome o{domain == Domain::INSIDE ? d.min_angle_inside : (std::min)(d.min_angle_inside, d.min_angle_outside), 0};
+    if(bound > 0 && !meets_angle_bound(d, pos, bound))
+    {
+      const std::pair<int, double> snap = corner_to_snap(s, t, [](int i) { return i; });
+      std::array<int, 4> snapped = s;
+      snapped[snap.first] = 0;
+      o = evaluate(c, snapped, t, domain, bound);
+      o.max_snap = (std::max)(o.max_snap, snap.second);
+    }
+    worst.angle = (std::min)(worst.angle, o.angle);
+    worst.max_snap = (std::max)(worst.max_snap, o.max_snap);
   }
   return worst;
 }
@@ -220,9 +276,13 @@ inline void sample_case(const Settings& st, const Tet_class& c, Case_result& r)
       t[e] = sample_value(st, int(rest % std::size_t(st.samples)));
       rest /= std::size_t(st.samples);
     }
-    const Angles a = evaluate(c, r.signs, t);
-    if(a.inside < r.min_inside) { r.min_inside = a.inside; r.argmin_inside = t; }
-    if(a.both < r.min_both) { r.min_both = a.both; r.argmin_both = t; }
+    const double bound = angle_bound_of(st);
+    const Outcome in = evaluate(c, r.signs, t, Domain::INSIDE, bound);
+    const Outcome both = evaluate(c, r.signs, t, Domain::BOTH, bound);
+    if(in.angle < r.min_inside) { r.min_inside = in.angle; r.argmin_inside = t; }
+    if(both.angle < r.min_both) { r.min_both = both.angle; r.argmin_both = t; }
+    r.snap_inside = (std::max)(r.snap_inside, in.max_snap);
+    r.snap_both = (std::max)(r.snap_both, both.max_snap);
   }
 }
 
@@ -581,7 +641,7 @@ void parallel_for(std::size_t n, int threads, const Job& job)
 inline Report run(const Settings& st)
 {
   Report report;
-  std::vector<Tet_class> classes = tet_classes(st.paper);
+  std::vector<Tet_class> classes = tet_classes(st);
   std::vector<std::size_t> class_of;
   for(std::size_t ci = 0; ci < classes.size(); ++ci)
     for(int p = 0; p < 81; ++p)
@@ -605,12 +665,29 @@ inline Report run(const Settings& st)
   {
     report.min_inside = (std::min)(report.min_inside, r.min_inside);
     report.min_both = (std::min)(report.min_both, r.min_both);
+    report.snap_inside = (std::max)(report.snap_inside, r.snap_inside);
+    report.snap_both = (std::max)(report.snap_both, r.snap_both);
   }
-  if(st.certify)
+  if(st.certify && angle_bound_of(st) > 0)
+  {
+    // The extra snap stops only when the interval test of meets_angle_bound proves every kept piece
+    // above the bound, or when no cut point is left (a lattice tetrahedron, 45 degrees or more): the
+    // bound holds over the whole continuous range by construction.
+    for(Case_result& r : report.cases)
+    {
+      const bool cut = r.cut_edges > 0;
+      r.certified_inside = cut ? (std::min)(r.min_inside, angle_bound_of(st)) : r.min_inside;
+      r.certified_both = cut ? (std::min)(r.min_both, angle_bound_of(st)) : r.min_both;
+    }
+  }
+  else if(st.certify)
   {
     const double ti = report.min_inside - st.tolerance_deg, tb = report.min_both - st.tolerance_deg;
     parallel_for(report.cases.size(), st.threads,
                  [&](std::size_t i) { certify_case(st, classes[class_of[i]], ti, tb, report.cases[i]); });
+  }
+  if(st.certify)
+  {
     report.certified_inside = report.certified_both = 180;
     for(const Case_result& r : report.cases)
     {
@@ -626,6 +703,8 @@ inline void write_json(std::ostream& os, const Settings& st, const Report& r)
   os << std::setprecision(6) << std::fixed;
   os << "{\n  \"lambda\": " << st.lambda << ",\n  \"samples\": " << st.samples
      << ",\n  \"paper\": " << (st.paper ? "true" : "false")
+     << ",\n  \"lattice\": \"" << mode_name(st.mode) << "\",\n  \"angle_bound_deg\": " << angle_bound_of(st)
+     << ",\n  \"max_snap_distance\": " << r.snap_inside << ",\n  \"max_snap_distance_both\": " << r.snap_both
      << ",\n  \"min_dihedral_deg\": " << r.min_inside << ",\n  \"min_dihedral_deg_both\": " << r.min_both;
   if(st.certify)
     os << ",\n  \"certified_min_dihedral_deg\": " << r.certified_inside
@@ -648,7 +727,8 @@ inline void write_json(std::ostream& os, const Settings& st, const Report& r)
     };
     os << (i ? "," : "") << "\n    {\"class\": \"" << c.tet_class << "\", \"signs\": \"" << pattern_string(c.signs)
        << "\", \"cut_edges\": " << c.cut_edges << ", \"min_dihedral_deg\": " << c.min_inside
-       << ", \"min_dihedral_deg_both\": " << c.min_both;
+       << ", \"min_dihedral_deg_both\": " << c.min_both << ", \"max_snap_distance\": " << c.snap_inside
+       << ", \"max_snap_distance_both\": " << c.snap_both;
     if(st.certify)
       os << ", \"certified_min_dihedral_deg\": " << c.certified_inside
          << ", \"certified_min_dihedral_deg_both\": " << c.certified_both << ", \"boxes\": " << c.boxes;
