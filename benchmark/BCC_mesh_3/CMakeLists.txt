@@ -44,6 +44,10 @@ endfunction()
 # Certificate/: checks the stencil table's dihedral-angle bound (includes exactly the header the mesher uses).
 bcc_mesh_3_add_benchmark(bcc_angle_bound Certificate/bcc_angle_bound.cpp)
 
+# Adaptivity/: tet counts, boundary edge length on curved against flat parts, stage times and a cut view per
+# lattice mode (issue 3).
+bcc_mesh_3_add_benchmark(bcc_adaptivity Adaptivity/bcc_adaptivity.cpp)
+
 # Inside_test/: node-sign throughput of the exact oracle against the winding number oracle (bunny00, depth 7).
 bcc_mesh_3_add_benchmark(inside_test_throughput Inside_test/inside_test_throughput.cpp)
 
