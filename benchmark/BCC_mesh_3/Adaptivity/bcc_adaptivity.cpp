@@ -83,7 +83,8 @@ bool write_cut_view(const std::string& file, const Soup& soup, int axis, double 
   os << std::fixed << std::setprecision(2)
      << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << size + 2 * margin << "\" height=\"" << size + 2 * margin + 30
      << "\" font-family=\"sans-serif\" font-size=\"14\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-     << "<text x=\"" << margin << "\" y=\"20\">" << title << ", cut at " << "xyz"[axis] << " = " << level << "</text>\n"
+     << "<text x=\"" << margin << "\" y=\"20\">" << title << ", cut at " << "xyz"[axis] << " = " << std::defaultfloat << std::setprecision(4) << level
+     << std::fixed << std::setprecision(2) << "</text>\n"
      << "<g transform=\"translate(" << margin << " " << margin + 30 << ")\" fill=\"#cfe0f5\" stroke=\"#1f3f6f\""
      << " stroke-width=\"0.4\">\n";
   for(std::size_t t = 0; t < soup.tetrahedra.size(); ++t)
