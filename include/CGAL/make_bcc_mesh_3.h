@@ -152,25 +152,35 @@ void mesh_triangle_mesh(const TriangleMesh& tm, VertexPointMap vpm, const GeomTr
 {
   if(faces(tm).first == faces(tm).second)
     throw std::invalid_argument("the input surface has no faces");
-  if(!CGAL::is_triangle_mesh(tm))
-  {
-    Surface_mesh<typename GeomTraits::Point_3> triangulated;
-    copy_face_graph(tm, triangulated, parameters::vertex_point_map(vpm));
-    Polygon_mesh_processing::triangulate_faces(triangulated, parameters::geom_traits(gt));
-    mesh_triangle_mesh(triangulated, triangulated.points(), gt, settings, inside_test, stats, soup);
-    return;
-  }
-  Real_timer timer;
-  timer.start();
   const auto np = parameters::vertex_point_map(vpm).geom_traits(gt);
-  if(inside_test == Inside_test::WINDING_NUMBER ||
-     (inside_test == Inside_test::AUTOMATIC &&
-      (!CGAL::is_closed(tm) || Polygon_mesh_processing::does_self_intersect(tm, np))))
-  {
+  const auto mesh_faces_by_winding_number = [&]() {
     std::vector<typename GeomTraits::Point_3> points;
     std::vector<std::vector<std::size_t> > polygons;
     Polygon_mesh_processing::polygon_mesh_to_polygon_soup(tm, points, polygons, np);
     mesh_by_winding_number(points, polygons, settings, stats, soup);
+  };
+  if(!CGAL::is_triangle_mesh(tm))
+  {
+    Surface_mesh<typename GeomTraits::Point_3> triangulated;
+    copy_face_graph(tm, triangulated, parameters::vertex_point_map(vpm));
+    // triangulate_faces gives up on some degenerate or self-intersecting polygons; only the winding
+    // number, which fans them, can take those
+    if(Polygon_mesh_processing::triangulate_faces(triangulated, parameters::geom_traits(gt)))
+      mesh_triangle_mesh(triangulated, triangulated.points(), gt, settings, inside_test, stats, soup);
+    else if(inside_test == Inside_test::EXACT_SIDE_OF_TRIANGLE_MESH)
+      throw std::invalid_argument("a face of the input surface cannot be triangulated (a degenerate or "
+                                  "self-intersecting polygon)");
+    else
+      mesh_faces_by_winding_number();
+    return;
+  }
+  Real_timer timer;
+  timer.start();
+  if(inside_test == Inside_test::WINDING_NUMBER ||
+     (inside_test == Inside_test::AUTOMATIC &&
+      (!CGAL::is_closed(tm) || Polygon_mesh_processing::does_self_intersect(tm, np))))
+  {
+    mesh_faces_by_winding_number();
     return;
   }
   if(!CGAL::is_closed(tm))

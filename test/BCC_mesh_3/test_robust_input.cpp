@@ -16,6 +16,7 @@
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -392,6 +393,48 @@ TEST(Robust_input, Polygons_with_more_than_three_vertices)
   expect_solid("quads, winding number", q, base_volume(), volume_tolerance, Inside_test::WINDING_NUMBER, true);
   expect_solid("quads with holes", with_faces_removed(q, 40), base_volume(), volume_tolerance,
                Inside_test::AUTOMATIC, true);
+}
+
+// Regression (fuzz_pipeline found it): a quad that PMP::triangulate_faces cannot triangulate made
+// the polygon-mesh path recurse without end (stack overflow). Such a face now goes to the winding
+// number, which fans it, or is refused when the exact test is forced.
+TEST(Robust_input, Polygon_that_cannot_be_triangulated)
+{
+  Soup s;
+  s.points = {Point(0, 0, 0), Point(1, 0, 0), Point(3, 1, 1), Point(1, 1, 1)};
+  s.polygons = {{0, 2, 1, 3}, {0, 0, 3}, {0, 3, 2}, {1, 2, 3}};
+  Mesh quad_mesh;
+  PMP::polygon_soup_to_polygon_mesh(s.points, std::vector<Polygon>{{0, 2, 1, 3}, {0, 3, 2}, {1, 2, 3}}, quad_mesh);
+  Mesh copy = quad_mesh;
+  ASSERT_FALSE(PMP::triangulate_faces(copy)) << "the quad no longer exercises the failing triangulation";
+  for(const Inside_test test : {Inside_test::AUTOMATIC, Inside_test::WINDING_NUMBER})
+  {
+    for(int route = 0; route < 2; ++route)
+    {
+      try
+      {
+        const auto np = BCC::parameters::max_depth(3).inside_test(test);
+        const auto soup = route == 0 ? BCC::make_tetrahedron_soup(s.points, s.polygons, np)
+                                     : BCC::make_tetrahedron_soup(quad_mesh, np);
+        std::string why;
+        EXPECT_TRUE(BCC::internal::is_valid_tetrahedron_soup(soup, &why)) << why;
+      }
+      catch(const std::invalid_argument& e)
+      {
+        EXPECT_NE(std::string(e.what()).find("encloses no volume"), std::string::npos) << e.what();
+      }
+    }
+  }
+  try
+  {
+    BCC::make_tetrahedron_soup(quad_mesh,
+                               BCC::parameters::max_depth(3).inside_test(Inside_test::EXACT_SIDE_OF_TRIANGLE_MESH));
+    ADD_FAILURE() << "an untriangulable polygon meshed with the exact inside test";
+  }
+  catch(const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("cannot be triangulated"), std::string::npos) << e.what();
+  }
 }
 
 void expect_rejected(const Soup& s, const std::string& needle)

@@ -4,6 +4,9 @@
 #
 #   bash test/BCC_mesh_3/fuzz/run_fuzz.sh [seconds per target (default 30)] [build dir (default build/fuzz)]
 #
+# The random seed is fixed (BCC_FUZZ_SEED, default 1) so that a CI failure can be replayed; set another seed to
+# explore further. Inputs that once crashed a target live in regressions/<seeds>/ and join its seed corpus, so
+# libFuzzer replays every one of them before it mutates anything.
 # Needs clang and libclang-rt-14-dev (scripts/setup.sh installs them). A crash leaves its input as
 # <build dir>/crash-* (libFuzzer's artifact) and makes the script fail; rerun a target on that file to reproduce.
 set -euo pipefail
@@ -13,7 +16,11 @@ repo="$(cd "${here}/../../.." && pwd)"
 seconds="${1:-30}"
 build="${2:-${repo}/build/fuzz}"
 mkdir -p "${build}"
-build="$(cd "${build}" && pwd)"
+build="$(for seeds in readers pipeline; do
+  if [ -d "${here}/regressions/${seeds}" ]; then cp "${here}/regressions/${seeds}"/* "${corpus}/${seeds}/"; fi
+done
+
+cd "${build}" && pwd)"
 cxx="$(command -v clang++ || command -v clang++-14)"
 flags=(-std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I"${repo}/include"
        -DCGAL_DISABLE_ROUNDING_MATH_CHECK)
@@ -36,11 +43,15 @@ printf '\x02solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\
 printf '\x03ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' \
   >"${corpus}/readers/ply"
 
+for seeds in readers pipeline; do
+  if [ -d "${here}/regressions/${seeds}" ]; then cp "${here}/regressions/${seeds}"/* "${corpus}/${seeds}/"; fi
+done
+
 cd "${build}"
 for target in fuzz_read_polygon_soup:readers fuzz_pipeline:pipeline; do
   name="${target%%:*}" seeds="${target##*:}"
   echo "run_fuzz.sh: ${name} for ${seconds} s"
-  "./${name}" -max_total_time="${seconds}" -max_len=4096 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  "./${name}" -seed="${BCC_FUZZ_SEED:-1}" -max_total_time="${seconds}" -max_len=4096 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     "${corpus}/${seeds}" 2>"${name}.log" || { tail -40 "${name}.log"; echo "run_fuzz.sh: ${name} failed" >&2; exit 1; }
   grep -E "^stat::number_of_executed_units|Done" "${name}.log" | tail -2
 done
