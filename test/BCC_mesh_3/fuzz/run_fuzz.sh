@@ -16,11 +16,7 @@ repo="$(cd "${here}/../../.." && pwd)"
 seconds="${1:-30}"
 build="${2:-${repo}/build/fuzz}"
 mkdir -p "${build}"
-build="$(for seeds in readers pipeline; do
-  if [ -d "${here}/regressions/${seeds}" ]; then cp "${here}/regressions/${seeds}"/* "${corpus}/${seeds}/"; fi
-done
-
-cd "${build}" && pwd)"
+build="$(cd "${build}" && pwd)"
 cxx="$(command -v clang++ || command -v clang++-14)"
 flags=(-std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I"${repo}/include"
        -DCGAL_DISABLE_ROUNDING_MATH_CHECK)
@@ -42,6 +38,10 @@ printf '\x02solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\
   >"${corpus}/readers/stl"
 printf '\x03ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' \
   >"${corpus}/readers/ply"
+
+for seeds in readers pipeline; do
+  if [ -d "${here}/regressions/${seeds}" ]; then cp "${here}/regressions/${seeds}"/* "${corpus}/${seeds}/"; fi
+done
 
 for seeds in readers pipeline; do
   if [ -d "${here}/regressions/${seeds}" ]; then cp "${here}/regressions/${seeds}"/* "${corpus}/${seeds}/"; fi
