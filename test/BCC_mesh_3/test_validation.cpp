@@ -17,11 +17,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <functional>
 #include <iterator>
 #include <map>
+#include <random>
 #include <set>
 #include <string>
 #include <vector>
@@ -167,6 +169,44 @@ void expect_vertex_dimensions(const C& c3t3)
 }
 
 // --- build_c3t3 and is_valid_c3t3 on valid soups -----------------------------------------------
+
+// min_dihedral_angle_deg skips atan2 for edges whose cosine rules them out; it must still return the
+// minimum of the six angles bit for bit (stencil choices and the certificate compare these numbers).
+TEST(DihedralAngles, MinimumIsTheSmallestOfTheSixToTheBit)
+{
+  namespace I = CGAL::BCC_mesh_3::internal;
+  std::mt19937_64 random(20261212);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::vector<std::array<I::Coord3, 4> > tets = {
+    {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}},                             // corner of a cube
+    {{{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}}},                        // regular: six equal angles
+    {{{0, 0, 0}, {2, 0, 0}, {1, 1, 1}, {1, -1, 1}}},                             // BCC lattice tet
+    {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.3, 0.3, 1e-9}}},                      // sliver
+    {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, -1}}}};                            // inverted
+  for(int i = 0; i < 20000; ++i)
+  {
+    std::array<I::Coord3, 4> t;
+    for(auto& p : t)
+      p = {unit(random), unit(random), unit(random)};
+    if(i % 4 == 1) // near-flat: the fourth corner close to the plane of the others
+      for(int k = 0; k < 3; ++k)
+        t[3][k] = (t[0][k] + t[1][k] + t[2][k]) / 3 + 1e-7 * unit(random);
+    if(i % 4 == 2) // scaled and offset as in the invariance test
+      for(auto& p : t)
+        for(double& c : p)
+          c = c * 1e-6 + 1e6;
+    tets.push_back(t);
+  }
+  std::size_t valid = 0;
+  for(const auto& t : tets)
+  {
+    const std::array<double, 6> a = I::dihedral_angles_deg(t[0], t[1], t[2], t[3]);
+    const double m = I::min_dihedral_angle_deg(t[0], t[1], t[2], t[3]);
+    ASSERT_EQ(m, *std::min_element(a.begin(), a.end())) << t[0][0] << " " << t[3][2];
+    valid += m > 0;
+  }
+  EXPECT_GT(valid, tets.size() / 3);
+}
 
 TEST(BuildC3t3, KuhnCubeOneTetrahedronLabelled)
 {

@@ -66,6 +66,16 @@ Tet_normals<NT> tet_normals(const Coord3& p0, const Coord3& p1, const Coord3& p2
           {vector_cross(e12, e13), vector_cross(e02, e03), vector_cross(e01, e03), vector_cross(e01, e02)}};
 }
 
+// The interior angle (degrees) at edge e (of tet_edge_ends) of a tetrahedron of positive volume: pi minus
+// the angle between the consistently signed normals of the two faces sharing e.
+inline double edge_dihedral_angle_deg(const Tet_normals<double>& t, int e)
+{
+  const int k = tet_edge_faces[e][0], l = tet_edge_faces[e][1];
+  const double s = face_normal_sign[k] * face_normal_sign[l];
+  const std::array<double, 3> c = vector_cross(t.n[k], t.n[l]);
+  return std::atan2(std::sqrt(vector_dot(c, c)), -s * vector_dot(t.n[k], t.n[l])) * (180. / 3.14159265358979323846);
+}
+
 template <class Coord3>
 std::array<double, 6> dihedral_angles_deg(const Coord3& p0, const Coord3& p1,
                                           const Coord3& p2, const Coord3& p3)
@@ -74,24 +84,39 @@ std::array<double, 6> dihedral_angles_deg(const Coord3& p0, const Coord3& p1,
   std::array<double, 6> angles{};
   if(!(t.six_volume > 0))
     return angles;
-  // The interior angle between faces k and l is pi minus the angle between consistently signed normals.
   for(int e = 0; e < 6; ++e)
-  {
-    const int k = tet_edge_faces[e][0], l = tet_edge_faces[e][1];
-    const double s = face_normal_sign[k] * face_normal_sign[l];
-    const std::array<double, 3> c = vector_cross(t.n[k], t.n[l]);
-    const double sin_part = std::sqrt(vector_dot(c, c));
-    const double cos_part = -s * vector_dot(t.n[k], t.n[l]);
-    angles[e] = std::atan2(sin_part, cos_part) * (180. / 3.14159265358979323846);
-  }
+    angles[e] = edge_dihedral_angle_deg(t, e);
   return angles;
 }
 
+// Cosines computed here are within a few 1e-16 of the true ones; an edge whose cosine is lower than the
+// largest by more than this has an angle larger than the smallest by more than any rounding of atan2.
+constexpr double min_angle_cosine_margin = 1e-12;
+
+// The minimum of dihedral_angles_deg, to the bit. The smallest angle has the largest cosine, so atan2 (the
+// bulk of the cost) runs only for the edges whose cosine is within the margin of the largest: usually one.
 template <class Coord3>
 double min_dihedral_angle_deg(const Coord3& p0, const Coord3& p1, const Coord3& p2, const Coord3& p3)
 {
-  const std::array<double, 6> a = dihedral_angles_deg(p0, p1, p2, p3);
-  return *std::min_element(a.begin(), a.end());
+  const Tet_normals<double> t = tet_normals<double>(p0, p1, p2, p3);
+  if(!(t.six_volume > 0))
+    return 0;
+  std::array<double, 4> length;
+  for(int k = 0; k < 4; ++k)
+    length[k] = std::sqrt(vector_dot(t.n[k], t.n[k]));
+  std::array<double, 6> cosine;
+  double largest = -2;
+  for(int e = 0; e < 6; ++e)
+  {
+    const int k = tet_edge_faces[e][0], l = tet_edge_faces[e][1];
+    cosine[e] = -face_normal_sign[k] * face_normal_sign[l] * vector_dot(t.n[k], t.n[l]) / (length[k] * length[l]);
+    largest = (std::max)(largest, cosine[e]);
+  }
+  double smallest = 180;
+  for(int e = 0; e < 6; ++e)
+    if(cosine[e] >= largest - min_angle_cosine_margin)
+      smallest = (std::min)(smallest, edge_dihedral_angle_deg(t, e));
+  return smallest;
 }
 
 // Whether every dihedral angle of p0p1p2p3 is certainly larger than `bound_deg` (in (0, 90)), decided
