@@ -55,6 +55,12 @@ if(NOT TARGET BCC_mesh_3)
   target_include_directories(BCC_mesh_3 BEFORE INTERFACE "${BCC_MESH_3_SOURCE_DIR}/include")
   target_compile_features(BCC_mesh_3 INTERFACE cxx_std_17)
   target_link_libraries(BCC_mesh_3 INTERFACE CGAL::CGAL)
+  # The stages' parallel loops (internal/parallel.h) use TBB when it is there, one thread otherwise.
+  find_package(TBB QUIET)
+  include(CGAL_TBB_support)
+  if(TARGET CGAL::TBB_support)
+    target_link_libraries(BCC_mesh_3 INTERFACE CGAL::TBB_support)
+  endif()
 endif()
 
 # The package headers come before any installed CGAL (benchmark/Alpha_wrap_3 habit), also for programs that do not

@@ -8,7 +8,8 @@
 //   bcc_mesh_3 [INPUT] [-o OUT] [--max-depth D] [--lambda L] [--domain inside|outside|both]
 //              [--min-depth D] [--flatness F] [--uniform-surface] [--no-grading] [--angle-bound DEG]
 //              [--inside-test auto|exact|winding-number]
-//              [--no-smooth] [--smooth-iterations N] [--report FILE.json] [--histogram FILE.svg] [--quiet]
+//              [--no-smooth] [--smooth-iterations N] [--threads N] [--report FILE.json] [--histogram FILE.svg]
+//              [--quiet]
 //
 // Meshes INPUT (.off, .obj, .stl or .ply; the bundled default surface when omitted) with
 // CGAL::BCC_mesh_3::make_tetrahedron_soup(), prints what it did and writes OUT (.mesh: Medit, .vtu: VTK, .msh: Gmsh
@@ -49,6 +50,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -66,7 +68,7 @@ const char* const usage_line =
   "usage: bcc_mesh_3 [INPUT] [-o OUT] [--max-depth D] [--lambda L] [--domain inside|outside|both] "
   "[--min-depth D] [--flatness F] [--uniform-surface] [--no-grading] [--angle-bound DEG] "
   "[--inside-test auto|exact|winding-number] "
-  "[--no-smooth] [--smooth-iterations N] [--report FILE.json] [--histogram FILE.svg] [--quiet]";
+  "[--no-smooth] [--smooth-iterations N] [--threads N] [--report FILE.json] [--histogram FILE.svg] [--quiet]";
 
 enum Exit_code { SUCCESS = 0, INPUT_ERROR = 1, USAGE_ERROR = 2 };
 
@@ -78,6 +80,11 @@ struct Cli_error : std::runtime_error
   Cli_error(std::string subject, const std::string& problem, Exit_code code = INPUT_ERROR)
     : std::runtime_error(problem), subject(std::move(subject)), code(code) {}
 };
+
+int hardware_threads()
+{
+  return (std::max)(1, int(std::thread::hardware_concurrency()));
+}
 
 struct Options
 {
@@ -96,6 +103,9 @@ struct Options
   BCC::Inside_test inside_test = BCC::Inside_test::AUTOMATIC;
   bool smoothing = BCC::internal::Mesher_settings().smoothing;
   int smoothing_iterations = BCC::internal::Mesher_settings().smoothing_iterations;
+  // The library's default is one thread (CGAL's sequential default); the tool takes the whole machine. The output
+  // is the same for every count.
+  int threads = hardware_threads();
   std::string histogram; // empty: no SVG
   bool quiet = false;
   bool help = false;
@@ -153,6 +163,14 @@ std::string set_option(const std::string& flag, const std::string& value, Option
   if(flag == "--smooth-iterations")
     return (parse_int(value, o.smoothing_iterations) && o.smoothing_iterations >= 0)
              ? "" : "--smooth-iterations: '" + value + "' is not an integer >= 0";
+  if(flag == "--threads")
+  {
+    if(!parse_int(value, o.threads) || o.threads < 0)
+      return "--threads: '" + value + "' is not an integer >= 0 (0: every hardware thread)";
+    if(o.threads == 0)
+      o.threads = hardware_threads();
+    return "";
+  }
   if(flag == "--max-depth")
     return (parse_int(value, o.max_depth) && o.max_depth >= 2 && o.max_depth <= 10)
              ? "" : "--max-depth: '" + value + "' is not an integer in [2, 10]";
@@ -221,7 +239,7 @@ Options parse_arguments(const std::vector<std::string>& args)
       o.help = true;
     else if(a == "-o" || a == "--report" || a == "--max-depth" || a == "--lambda" || a == "--domain" ||
             a == "--min-depth" || a == "--flatness" || a == "--angle-bound" || a == "--inside-test" ||
-            a == "--smooth-iterations" || a == "--histogram")
+            a == "--smooth-iterations" || a == "--threads" || a == "--histogram")
     {
       if(i + 1 == args.size())
         note(a + ": missing value", "");
@@ -531,6 +549,7 @@ void write_report(const Result& r, const Options& o, Pending_file& report)
   field("smoothing", o.smoothing ? "true" : "false");
   field("smoothing_iterations", std::to_string(o.smoothing ? o.smoothing_iterations : 0));
   field("smoothing_moves", std::to_string(r.stats.smoothing_moves));
+  field("threads", std::to_string(o.threads));
   if(r.has_quality)
     write_quality_fields(r.quality, field);
   os << "  \"timings_s\": {";
@@ -547,7 +566,8 @@ void print_summary(const Result& r, const Options& o)
             << "settings         max depth " << o.max_depth << ", lambda " << json_number(o.lambda) << ", domain "
             << domain_name(o.domain) << ", "
             << (o.grading ? (o.uniform_surface ? "uniform surface" : "graded") : "no grading") << ", inside test "
-            << (r.stats.winding_number ? "winding number" : "exact") << "\n"
+            << (r.stats.winding_number ? "winding number" : "exact") << ", " << o.threads << " thread"
+            << (o.threads == 1 ? "" : "s") << "\n"
             << "lattice          " << r.stats.lattice_nodes << " nodes, " << r.stats.lattice_tetrahedra << " tetrahedra\n"
             << "cut edges        " << r.stats.cut_edges << "\n"
             << "snapped nodes    " << r.stats.snapped_nodes << " (lambda), " << r.stats.angle_bound_snapped_nodes
@@ -617,7 +637,7 @@ void run(const Options& o, std::string& subject)
     CGAL::parameters::lambda(o.lambda).max_depth(o.max_depth).domain(o.domain).statistics(&r.stats)
       .min_depth(o.min_depth).flatness(o.flatness).uniform_surface(o.uniform_surface).grading(o.grading)
       .angle_bound(o.angle_bound).inside_test(o.inside_test).smoothing(o.smoothing)
-      .smoothing_iterations(o.smoothing_iterations));
+      .smoothing_iterations(o.smoothing_iterations).threads(o.threads));
   // The library times its stages from the oracle on; what comes before (soup repair, orientation, conversion to a
   // Surface_mesh) is the rest of the call.
   double stages_s = 0;

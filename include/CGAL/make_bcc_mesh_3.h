@@ -59,6 +59,7 @@ Mesher_settings mesher_settings(const NamedParameters& np)
   s.domain = choose_parameter(get_parameter(np, internal_np::domain), s.domain);
   s.smoothing = choose_parameter(get_parameter(np, internal_np::smoothing), s.smoothing);
   s.smoothing_iterations = choose_parameter(get_parameter(np, internal_np::smoothing_iterations), s.smoothing_iterations);
+  s.threads = choose_parameter(get_parameter(np, internal_np::threads), s.threads);
   if(s.smoothing_iterations < 0)
     throw std::invalid_argument("smoothing_iterations must not be negative");
   return s;
@@ -90,13 +91,15 @@ void run_mesher(const Oracle& oracle, const Bbox_3& bbox, const std::vector<std:
                 const Mesher_settings& settings, double oracle_s, Statistics* stats, Tetrahedron_soup<Point_3>& soup)
 {
   BCC_mesher_3<Oracle> mesher(oracle, settings);
-  mesher(bbox, triangles, soup);
   Real_timer smoothing_timer;
-  smoothing_timer.start();
-  const std::size_t moves = settings.smoothing ? smooth_boundary(soup, triangles, settings.smoothing_iterations,
-                                                                 certified_min_dihedral_deg(settings))
-                                               : 0;
-  smoothing_timer.stop();
+  std::size_t moves = 0;
+  with_threads(settings.threads, [&]() {
+    mesher(bbox, triangles, soup);
+    smoothing_timer.start();
+    if(settings.smoothing)
+      moves = smooth_boundary(soup, triangles, settings.smoothing_iterations, certified_min_dihedral_deg(settings));
+    smoothing_timer.stop();
+  });
   if(stats)
   {
     *stats = mesher.statistics();
@@ -336,6 +339,51 @@ auto make_tetrahedron_soup(const PointRange& points, const PolygonRange& polygon
 ///     \cgalParamType{`int`}
 ///     \cgalParamDefault{6}
 ///     \cgalParamExtra{must lie in [2, 10]}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{min_depth}
+///     \cgalParamDescription{coarsest octree level allowed for a cell that meets the surface}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{2}
+///     \cgalParamExtra{must lie in [0, `max_depth`]}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{flatness}
+///     \cgalParamDescription{an octree cell meeting the surface is split while the largest difference of the
+///       normals of the input faces in it (paper eq. 1) exceeds this}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0.1}
+///     \cgalParamExtra{must be finite and >= 0; 0 refines every surface cell to `max_depth`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{uniform_surface}
+///     \cgalParamDescription{if `true`, every octree leaf meeting the surface is at `max_depth` (the paper's
+///       uniform boundary mode); the interior still coarsens}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{grading}
+///     \cgalParamDescription{if `false`, the uniform BCC lattice of depth `max_depth` is used, with no octree}
+///     \cgalParamType{`bool`}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{angle_bound}
+///     \cgalParamDescription{smallest dihedral angle (degrees) enforced on every output tetrahedron by the
+///       extra snap (doc/BCC_mesh_3/certificate.md); 0 turns the extra snap off}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{5.72 on the graded lattice, 10 with `uniform_surface` or without grading}
+///     \cgalParamExtra{must lie in [0, 40]; larger bounds snap more nodes, farther from the surface}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{inside_test}
+///     \cgalParamDescription{how lattice nodes are classified: exactly by `CGAL::Side_of_triangle_mesh`, or by
+///       the generalized winding number}
+///     \cgalParamType{`CGAL::BCC_mesh_3::Inside_test`}
+///     \cgalParamDefault{`CGAL::BCC_mesh_3::Inside_test::AUTOMATIC`: exact for closed surfaces free of
+///       self-intersections, the winding number otherwise}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{threads}
+///     \cgalParamDescription{number of threads of the parallel stages (signs, cut points, stencil decisions)}
+///     \cgalParamType{`int`}
+///     \cgalParamDefault{1}
+///     \cgalParamExtra{0 uses every hardware thread; without TBB (`CGAL_LINKED_WITH_TBB`) one thread runs.
+///       The output is the same whatever the number.}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{smoothing}
 ///     \cgalParamDescription{whether the domain boundary is smoothed and projected toward the input after the

@@ -9,6 +9,8 @@
 //   (f) bad input and bad options throw std::invalid_argument with a message.
 
 #include <CGAL/make_bcc_mesh_3.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/BCC_mesh_3/IO/write_tetrahedron_soup.h>
 #include <CGAL/BCC_mesh_3/internal/BCC_mesher_3.h>
 #include <CGAL/BCC_mesh_3/internal/build_bcc_lattice.h>
 #include <CGAL/BCC_mesh_3/internal/oracles/Triangle_mesh_oracle.h>
@@ -670,6 +672,44 @@ TEST(BCC_pipeline, same_input_gives_identical_soups)
   EXPECT_TRUE(a.subdomain_indices == b.subdomain_indices);
 }
 
+// The parallel stages (parallel.h) must not change a bit of the output: the Medit file of bunny00 (exact
+// signs) and of the self-intersecting cow (winding number) is the same for 1, 2, 3 and all threads, with
+// the default bound and with a bound of 12 degrees that makes the extra snap work through several rounds.
+TEST(BCC_pipeline, output_is_byte_identical_for_every_thread_count)
+{
+#ifndef CGAL_LINKED_WITH_TBB
+  ADD_FAILURE() << "built without TBB: only one thread can run (scripts/setup.sh installs libtbb-dev)";
+#endif
+  for(const std::string name : {"bunny00", "cow"})
+  {
+    std::vector<K::Point_3> points;
+    std::vector<std::vector<std::size_t> > polygons;
+    ASSERT_TRUE(CGAL::IO::read_polygon_soup(data_dir() + "/meshes/" + name + ".off", points, polygons)) << name;
+    for(const double bound : {-1., 12.})
+    {
+      std::string reference;
+      for(const int threads : {1, 2, 3, 0})
+      {
+        CGAL::BCC_mesh_3::Statistics stats;
+        const Soup soup = CGAL::BCC_mesh_3::make_tetrahedron_soup(
+          points, polygons, BP::max_depth(6).angle_bound(bound).threads(threads).statistics(&stats));
+        std::ostringstream os;
+        ASSERT_TRUE(CGAL::BCC_mesh_3::IO::write_medit(os, soup)) << name;
+        if(threads == 1)
+        {
+          reference = os.str();
+          std::cout << name << " bound " << stats.certified_min_dihedral_deg << ": " << soup.tetrahedra.size()
+                    << " tets, extra snaps " << stats.angle_bound_snapped_nodes << "\n";
+          if(bound > 0)
+            EXPECT_GT(stats.angle_bound_snapped_nodes, 0u) << name << ": the extra snap was not exercised";
+        }
+        else
+          EXPECT_TRUE(os.str() == reference) << name << ", bound " << bound << ", " << threads << " threads";
+      }
+    }
+  }
+}
+
 // The output depends on the geometry only: the same mesh (same vertices in the same order, same faces
 // in the same order and orientation) in which every face starts at another of its vertices gives the
 // same soup. Every decision is an exact predicate; a cut point is constructed from t rounded once.
@@ -793,6 +833,8 @@ TEST(BCC_pipeline, bad_options_are_rejected)
     expect_invalid_argument([&] { CGAL::make_bcc_mesh_3(input, BP::max_depth(depth)); }, "max_depth",
                             "max_depth " + std::to_string(depth) + " (c3t3)");
   }
+  expect_invalid_argument([&] { CGAL::BCC_mesh_3::make_tetrahedron_soup(input, BP::max_depth(4).threads(-1)); },
+                          "threads", "threads -1");
   // the limits themselves are accepted
   for(double lambda : {1e-3, 0.499})
     EXPECT_NO_THROW(CGAL::BCC_mesh_3::make_tetrahedron_soup(input, BP::max_depth(2).lambda(lambda))) << lambda;

@@ -13,6 +13,10 @@ coordinates), and describes a crossing by a plane through three double points, s
 comparison exactly (see `CGAL::BCC_mesh_3::internal::Crossing_parameter`: the position on the edge from `p` to `q`
 is `|orient(plane, p)| / (|orient(plane, p)| + |orient(plane, q)|)`).
 
+With the named parameter `threads` other than 1, `sign()` and `crossing()` are called from several threads at
+once: a model must allow concurrent calls of these const functions (build caches before the first query), and
+each answer must depend on its arguments only, so that the mesh does not depend on the number of threads.
+
 \cgalHasModel `CGAL::BCC_mesh_3::internal::Triangle_mesh_oracle` (closed triangle meshes, exact)
 \cgalHasModel `CGAL::BCC_mesh_3::internal::Winding_number_oracle` (any triangle soup: generalized winding number)
 */

@@ -100,6 +100,11 @@ rc=$?
 [[ ${rc} -eq 0 ]] || fail ".node + --no-smooth: exit ${rc}: $(cat stderr.txt)"
 [[ -s n.node && -s n.ele ]] || fail ".node output: n.node or n.ele missing"
 "${cli}" --max-depth 4 --smooth-iterations 1 --quiet >stdout.txt 2>stderr.txt || fail "--smooth-iterations 1: exit $?"
+# --threads: the same bytes for one and two threads, and the count in the report
+"${cli}" --max-depth 4 -o t1.mesh --threads 1 --report t1.json --quiet >stdout.txt 2>stderr.txt || fail "--threads 1: exit $?"
+"${cli}" --max-depth 4 -o t2.mesh --threads 2 --quiet >stdout.txt 2>stderr.txt || fail "--threads 2: exit $?"
+cmp -s t1.mesh t2.mesh || fail "--threads 1 and --threads 2 wrote different meshes"
+grep -q '"threads": 1,' t1.json || fail "--threads 1: the report has no \"threads\": 1"
 if command -v python3 >/dev/null 2>&1 && [[ -s s.json && -s n.json ]]; then
   python3 - s.json n.json s.msh n.node n.ele <<'EOF' || fail "smoothing/quality report or .msh/.node content check failed"
 import json, sys
@@ -218,6 +223,8 @@ expect_failure "two inputs" 2 open.off open.off flat.off
 expect_failure "unknown output extension" 2 out/o.xyz --max-depth 2 -o out/o.xyz
 expect_failure "negative smoothing iterations" 2 bcc_default_surface.off --smooth-iterations -1
 expect_failure "non-numeric smoothing iterations" 2 bcc_default_surface.off --smooth-iterations many
+expect_failure "negative thread count" 2 bcc_default_surface.off --threads -1
+expect_failure "non-numeric thread count" 2 bcc_default_surface.off --threads all
 expect_failure "histogram not .svg" 2 bcc_default_surface.off --histogram out/h.png
 expect_failure "output folder missing" 1 nowhere/o.mesh --max-depth 2 -o nowhere/o.mesh
 expect_failure "report folder missing" 1 nowhere/r.json --max-depth 2 --report nowhere/r.json

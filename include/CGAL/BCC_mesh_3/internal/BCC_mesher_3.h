@@ -55,6 +55,7 @@ struct Mesher_settings
   double angle_bound_deg = -1; // negative: the default of the lattice mode
   bool smoothing = true;        // boundary smoothing after the stencils (smooth_boundary.h)
   int smoothing_iterations = 3;
+  int threads = 1;              // for the parallel loops (parallel.h); 0: all the machine has
 
   Lattice_mode lattice_mode() const
   {
@@ -130,11 +131,11 @@ class BCC_mesher_3
 
     start_stage();
     m_stats.snapped_nodes = snap_cut_points(m_cuts, m_settings.lambda, m_signs);
-    std::vector<Decided_tet> decided;
-    if(angle_bound_deg(m_settings) > 0)
+    const double bound = angle_bound_deg(m_settings);
+    std::vector<Decided_tet> decided = decide_cut_tets(lattice, m_cuts, m_signs, bound);
+    if(bound > 0)
     {
-      const Angle_bound_snaps extra =
-        snap_for_angle_bound(lattice, m_cuts, angle_bound_deg(m_settings), m_signs, decided);
+      const Angle_bound_snaps extra = snap_for_angle_bound(lattice, m_cuts, bound, m_signs, decided);
       m_stats.angle_bound_snapped_nodes = extra.nodes;
       m_stats.max_angle_bound_snap_distance = extra.max_distance;
     }
@@ -160,6 +161,8 @@ public:
     const double bound = angle_bound_deg(settings);
     if(!(bound >= 0 && bound <= max_angle_bound_deg))
       throw std::invalid_argument("angle_bound must lie in [0, 40] degrees");
+    if(settings.threads < 0)
+      throw std::invalid_argument("threads must not be negative (0 uses every hardware thread)");
   }
 
   const Statistics& statistics() const { return m_stats; }

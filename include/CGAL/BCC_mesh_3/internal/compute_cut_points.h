@@ -10,6 +10,7 @@
 // crosses several times keeps the crossing nearest to its inside end (see doc/BCC_mesh_3/decisions.md).
 
 #include <CGAL/BCC_mesh_3/internal/build_bcc_lattice.h>
+#include <CGAL/BCC_mesh_3/internal/parallel.h>
 #include <CGAL/BCC_mesh_3/internal/predicates.h>
 
 #include <algorithm>
@@ -52,24 +53,31 @@ template <class Lattice, class Oracle>
 void compute_cut_points(const Lattice& lattice, const std::vector<std::int8_t>& signs,
                         const Oracle& oracle, Cut_points& cuts)
 {
-  cuts.keys.clear();
-  for(const std::array<Node_id, 4>& t : lattice.tets)
-    for(const auto& e : tet_edge_ends)
-      if(signs[t[e[0]]] * signs[t[e[1]]] < 0)
-        cuts.keys.push_back(Cut_points::key(t[e[0]], t[e[1]]));
+  cuts.keys = parallel_gather<std::uint64_t>(
+    lattice.tets.size(), [&](std::size_t first, std::size_t last, std::vector<std::uint64_t>& keys) {
+      for(std::size_t t = first; t < last; ++t)
+        for(const auto& e : tet_edge_ends)
+        {
+          const Node_id u = lattice.tets[t][e[0]], v = lattice.tets[t][e[1]];
+          if(signs[u] * signs[v] < 0)
+            keys.push_back(Cut_points::key(u, v));
+        }
+    });
   std::sort(cuts.keys.begin(), cuts.keys.end());
   cuts.keys.erase(std::unique(cuts.keys.begin(), cuts.keys.end()), cuts.keys.end());
 
   cuts.edges.resize(cuts.keys.size());
-  for(std::size_t i = 0; i < cuts.keys.size(); ++i)
-  {
-    Node_id u = Node_id(cuts.keys[i] >> 32), v = Node_id(cuts.keys[i] & 0xFFFFFFFFu);
-    if(signs[u] < 0)
-      std::swap(u, v);
-    cuts.edges[i].inside = u;
-    cuts.edges[i].outside = v;
-    cuts.edges[i].crossing = oracle.crossing(lattice.nodes[u], lattice.nodes[v]);
-  }
+  parallel_for_blocks(cuts.keys.size(), [&](std::size_t first, std::size_t last) {
+    for(std::size_t i = first; i < last; ++i)
+    {
+      Node_id u = Node_id(cuts.keys[i] >> 32), v = Node_id(cuts.keys[i] & 0xFFFFFFFFu);
+      if(signs[u] < 0)
+        std::swap(u, v);
+      cuts.edges[i].inside = u;
+      cuts.edges[i].outside = v;
+      cuts.edges[i].crossing = oracle.crossing(lattice.nodes[u], lattice.nodes[v]);
+    }
+  }, 256);
 }
 
 } // namespace internal

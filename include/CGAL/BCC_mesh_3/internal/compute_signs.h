@@ -10,6 +10,7 @@
 // oracle decides it (exactly, for the triangle mesh oracle).
 
 #include <CGAL/BCC_mesh_3/internal/build_bcc_lattice.h>
+#include <CGAL/BCC_mesh_3/internal/parallel.h>
 
 #include <cstdint>
 #include <vector>
@@ -22,8 +23,10 @@ template <class Lattice, class Oracle>
 void compute_signs(const Lattice& lattice, const Oracle& oracle, std::vector<std::int8_t>& signs)
 {
   signs.resize(lattice.nodes.size());
-  for(std::size_t i = 0; i < lattice.nodes.size(); ++i)
-    signs[i] = std::int8_t(oracle.sign(lattice.nodes[i]));
+  parallel_for_blocks(lattice.nodes.size(), [&](std::size_t first, std::size_t last) {
+    for(std::size_t i = first; i < last; ++i)
+      signs[i] = std::int8_t(oracle.sign(lattice.nodes[i]));
+  });
 }
 
 } // namespace internal

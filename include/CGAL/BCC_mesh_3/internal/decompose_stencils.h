@@ -15,6 +15,7 @@
 #include <CGAL/BCC_mesh_3/internal/build_bcc_lattice.h>
 #include <CGAL/BCC_mesh_3/internal/compute_cut_points.h>
 #include <CGAL/BCC_mesh_3/internal/dihedral_angles.h>
+#include <CGAL/BCC_mesh_3/internal/parallel.h>
 #include <CGAL/BCC_mesh_3/internal/stencil_table.h>
 
 #include <CGAL/assertions.h>
@@ -195,15 +196,6 @@ void decompose_cut_tet(const Lattice& lattice, const std::array<Node_id, 4>& tet
   ct.decomposition = choose_decomposition(*ct.stencil, ct.pos);
 }
 
-// The decomposition of a cut lattice tetrahedron as stage 5b last examined it, kept so that stage 6 does
-// not decompose it again; `tet` orders the list.
-struct Decided_tet
-{
-  std::uint32_t tet;
-  Chosen_decomposition decomposition;
-  Coord3 steiner_point;
-};
-
 template <class Lattice>
 std::array<int, 4> tet_signs(const Lattice& lattice, std::size_t t, const std::vector<std::int8_t>& signs)
 {
@@ -211,8 +203,71 @@ std::array<int, 4> tet_signs(const Lattice& lattice, std::size_t t, const std::v
   return {signs[tet[0]], signs[tet[1]], signs[tet[2]], signs[tet[3]]};
 }
 
-// Writes the output soup: lattice nodes, then the surviving cut points, then Steiner points. A cut
-// tetrahedron listed in `decided` (sorted by tetrahedron) takes the decomposition given there.
+// Whether every piece of a decomposition, on both sides, is certainly above `bound_deg`.
+inline bool meets_angle_bound(const Chosen_decomposition& d, const std::array<Coord3, 11>& pos, double bound_deg)
+{
+  for(int side = 0; side < 2; ++side)
+    for(const stencil::Local_tet& t : side == 0 ? *d.inside : *d.outside)
+      if(!certainly_above_angle(pos[t[0]], pos[t[1]], pos[t[2]], pos[t[3]], bound_deg))
+        return false;
+  return true;
+}
+
+// The decomposition of a cut lattice tetrahedron under the signs it was last decided with.
+struct Decided_tet
+{
+  static constexpr std::uint32_t no_cut = (std::numeric_limits<std::uint32_t>::max)();
+  std::uint32_t tet = 0;
+  bool cut = false;         // whether its sign pattern was a cut pattern (the rest is void if not)
+  bool meets_bound = true;  // meets_angle_bound for the bound it was decided with (true for bound 0)
+  std::array<std::uint32_t, 6> edge_cut{}; // index into Cut_points::edges, or no_cut
+  Chosen_decomposition decomposition;
+  Coord3 steiner_point;
+};
+
+// Decides `d` (its tetrahedron set) on the current signs; `ct` is scratch space.
+template <class Lattice>
+void decide_cut_tet(const Lattice& lattice, const Cut_points& cuts, const std::vector<std::int8_t>& signs,
+                    double bound_deg, Decided_tet& d, Cut_tet& ct)
+{
+  const std::array<int, 4> s = tet_signs(lattice, d.tet, signs);
+  d.cut = stencil::is_cut_pattern(s);
+  d.meets_bound = true;
+  if(!d.cut)
+    return;
+  decompose_cut_tet(lattice, lattice.tets[d.tet], s, cuts, ct);
+  for(int e = 0; e < 6; ++e)
+    d.edge_cut[e] = ct.edge_cut[e] == Cut_tet::no_cut ? Decided_tet::no_cut : std::uint32_t(ct.edge_cut[e]);
+  d.decomposition = ct.decomposition;
+  d.steiner_point = ct.pos[stencil::steiner_vertex];
+  d.meets_bound = bound_deg <= 0 || meets_angle_bound(ct.decomposition, ct.pos, bound_deg);
+}
+
+// One Decided_tet per lattice tetrahedron whose signs form a cut pattern, in tetrahedron order, all
+// decided (in parallel) against `bound_deg` (0: no bound).
+template <class Lattice>
+std::vector<Decided_tet> decide_cut_tets(const Lattice& lattice, const Cut_points& cuts,
+                                         const std::vector<std::int8_t>& signs, double bound_deg)
+{
+  std::vector<Decided_tet> decided = parallel_gather<Decided_tet>(
+    lattice.tets.size(), [&](std::size_t first, std::size_t last, std::vector<Decided_tet>& out) {
+      for(std::size_t t = first; t < last; ++t)
+        if(stencil::is_cut_pattern(tet_signs(lattice, t, signs)))
+        {
+          out.emplace_back();
+          out.back().tet = std::uint32_t(t);
+        }
+    });
+  parallel_for_blocks(decided.size(), [&](std::size_t first, std::size_t last) {
+    Cut_tet ct;
+    for(std::size_t i = first; i < last; ++i)
+      decide_cut_tet(lattice, cuts, signs, bound_deg, decided[i], ct);
+  }, 256);
+  return decided;
+}
+
+// Writes the output soup: lattice nodes, then the surviving cut points, then Steiner points. `decided`
+// (decide_cut_tets, after any snap re-decided what it changed) holds every tetrahedron still cut.
 template <class Lattice, class Oracle, class Point_3>
 void decompose_stencils(const Lattice& lattice, const std::vector<std::int8_t>& signs,
                         const Cut_points& cuts, const std::vector<Decided_tet>& decided, const Oracle& oracle,
@@ -240,7 +295,6 @@ void decompose_stencils(const Lattice& lattice, const std::vector<std::int8_t>& 
   soup.subdomain_indices.reserve(soup.tetrahedra.capacity());
   steiner_points = 0;
 
-  Cut_tet ct;
   std::size_t next_decided = 0;
   for(std::size_t ti = 0; ti < lattice.tets.size(); ++ti)
   {
@@ -263,30 +317,24 @@ void decompose_stencils(const Lattice& lattice, const std::vector<std::int8_t>& 
       continue;
     }
 
-    while(next_decided < decided.size() && decided[next_decided].tet < ti)
+    while(decided[next_decided].tet < ti)
       ++next_decided;
-    const bool known = next_decided < decided.size() && decided[next_decided].tet == ti;
+    const Decided_tet& d = decided[next_decided];
+    CGAL_assertion(d.tet == ti && d.cut);
     std::array<std::size_t, 11> global;
     for(int i = 0; i < 4; ++i)
       global[i] = tet[i];
     for(int e = 0; e < 6; ++e)
-    {
-      const int i = stencil::edge_ends[e][0], j = stencil::edge_ends[e][1];
-      if(s[i] * s[j] < 0)
-        global[4 + e] = cut_vertex[cuts.find(tet[i], tet[j])];
-    }
-    if(!known)
-      decompose_cut_tet(lattice, tet, s, cuts, ct);
-    const Chosen_decomposition& d = known ? decided[next_decided].decomposition : ct.decomposition;
-    if(d.uses_steiner)
+      if(d.edge_cut[e] != Decided_tet::no_cut)
+        global[4 + e] = cut_vertex[d.edge_cut[e]];
+    if(d.decomposition.uses_steiner)
     {
       global[stencil::steiner_vertex] = soup.points.size();
-      const Coord3& c = known ? decided[next_decided].steiner_point : ct.pos[stencil::steiner_vertex];
-      soup.points.emplace_back(c[0], c[1], c[2]);
+      soup.points.emplace_back(d.steiner_point[0], d.steiner_point[1], d.steiner_point[2]);
       ++steiner_points;
     }
     for(int side = 0; side < 2; ++side)
-      for(const stencil::Local_tet& t : side == 0 ? *d.inside : *d.outside)
+      for(const stencil::Local_tet& t : side == 0 ? *d.decomposition.inside : *d.decomposition.outside)
       {
         soup.tetrahedra.push_back({global[t[0]], global[t[1]], global[t[2]], global[t[3]]});
         soup.subdomain_indices.push_back(subdomain_of_side(side == 0, domain));

@@ -31,6 +31,7 @@
 // subdomain indices and not on the box hull move. doc/BCC_mesh_3/smoothing.md has the measured effect.
 
 #include <CGAL/BCC_mesh_3/Tetrahedron_soup.h>
+#include <CGAL/BCC_mesh_3/internal/adjacency.h>
 #include <CGAL/BCC_mesh_3/internal/coord3_operations.h>
 #include <CGAL/BCC_mesh_3/internal/dihedral_angles.h>
 #include <CGAL/BCC_mesh_3/internal/soup_boundary_faces.h>
@@ -70,27 +71,6 @@ constexpr double distance_slack = 0.5;
 // A vertex pulled toward a missed feature may leave the input by this times the gap it is closing, no more:
 // it then lies nearer the input than that feature lay from the mesh.
 constexpr double pull_slack = 0.9;
-
-// items of key k: items[offsets[k]] ... items[offsets[k + 1] - 1], in the order they were added
-struct Adjacency
-{
-  std::vector<std::size_t> offsets, items;
-
-  // `pairs` (key, item) with key < number_of_keys
-  Adjacency(const std::size_t number_of_keys, const std::vector<std::array<std::size_t, 2> >& pairs)
-    : offsets(number_of_keys + 1, 0), items(pairs.size())
-  {
-    for(const auto& p : pairs)
-      ++offsets[p[0] + 1];
-    for(std::size_t k = 0; k < number_of_keys; ++k)
-      offsets[k + 1] += offsets[k];
-    std::vector<std::size_t> next(offsets.begin(), offsets.end() - 1);
-    for(const auto& p : pairs)
-      items[next[p[0]]++] = p[1];
-  }
-  const std::size_t* begin(const std::size_t k) const { return items.data() + offsets[k]; }
-  const std::size_t* end(const std::size_t k) const { return items.data() + offsets[k + 1]; }
-};
 
 template <class Kernel>
 using Triangle_tree = AABB_tree<AABB_traits<Kernel, AABB_triangle_primitive<Kernel, typename std::vector<typename Kernel::Triangle_3>::const_iterator> > >;

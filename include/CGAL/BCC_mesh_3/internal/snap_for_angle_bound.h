@@ -16,33 +16,28 @@
 // sets signs to 0, so the signs stay consistent, cut points only disappear and the loop ends: at
 // worst a lattice tetrahedron loses all its cut points and is kept whole (its angles are at least 45
 // degrees). The cost is surface fidelity: the certificate (angle_certificate.h) enumerates how far
-// from the surface a node snapped here can lie. The work list is first-in first-out in tetrahedron
-// order, so the result does not depend on anything but the input.
+// from the surface a node snapped here can lie.
+// The work goes in rounds: the tetrahedra of a round are decided in parallel on the signs the round
+// starts with; then, in tetrahedron order, each one that missed the bound is decided again on the
+// current signs (an earlier snap of the round may have changed it) and, if it still misses, snaps a
+// node; the cut tetrahedra around snapped nodes make the next round. The result depends on the input
+// only, not on the number of threads.
 
 #include <CGAL/BCC_mesh_3/Tetrahedron_soup.h>
+#include <CGAL/BCC_mesh_3/internal/adjacency.h>
 #include <CGAL/BCC_mesh_3/internal/decompose_stencils.h>
 #include <CGAL/BCC_mesh_3/internal/dihedral_angles.h>
+#include <CGAL/BCC_mesh_3/internal/parallel.h>
 
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <deque>
 #include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace BCC_mesh_3 {
 namespace internal {
-
-// Whether every piece of a decomposition, on both sides, is certainly above `bound_deg`.
-inline bool meets_angle_bound(const Chosen_decomposition& d, const std::array<Coord3, 11>& pos, double bound_deg)
-{
-  for(int side = 0; side < 2; ++side)
-    for(const stencil::Local_tet& t : side == 0 ? *d.inside : *d.outside)
-      if(!certainly_above_angle(pos[t[0]], pos[t[1]], pos[t[2]], pos[t[3]], bound_deg))
-        return false;
-  return true;
-}
 
 // The corner to snap in a cut tetrahedron that misses the bound: over its cut edges, the end nearest
 // to the cut point (`t[e]` is the position from the edge's inside end); ties go to the smaller global
@@ -77,70 +72,70 @@ struct Angle_bound_snaps
   double max_distance = 0;  // largest distance (fraction of the edge) of such a node to its cut point
 };
 
-// Also fills `decided` with the last decomposition examined for every initially cut tetrahedron: for
-// those still cut at the end it is the final one (a later snap at one of its nodes would have examined
-// it again), which stage 6 then reuses.
+// `decided`: decide_cut_tets(lattice, cuts, signs, bound_deg). Afterwards every tetrahedron still cut
+// has its entry decided on the final signs and meeting the bound.
 template <class Lattice>
 Angle_bound_snaps snap_for_angle_bound(const Lattice& lattice, const Cut_points& cuts, double bound_deg,
                                        std::vector<std::int8_t>& signs, std::vector<Decided_tet>& decided)
 {
-  // Cut tetrahedra around each node (compressed rows): only they can change when a node is snapped.
-  std::vector<std::uint32_t> cut_tets;
-  for(std::size_t t = 0; t < lattice.tets.size(); ++t)
-    if(stencil::is_cut_pattern(tet_signs(lattice, t, signs)))
-      cut_tets.push_back(std::uint32_t(t));
-  // Work items and adjacency are slots: positions in cut_tets.
-  std::vector<std::uint32_t> first(lattice.nodes.size() + 1, 0), around(cut_tets.size() * 4);
-  for(std::uint32_t t : cut_tets)
-    for(Node_id v : lattice.tets[t])
-      ++first[v + 1];
-  for(std::size_t v = 0; v < lattice.nodes.size(); ++v)
-    first[v + 1] += first[v];
-  std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
-  for(std::uint32_t slot = 0; slot < cut_tets.size(); ++slot)
-    for(Node_id v : lattice.tets[cut_tets[slot]])
-      around[fill[v]++] = slot;
-
   Angle_bound_snaps result;
-  decided.assign(cut_tets.size(), Decided_tet());
-  std::deque<std::uint32_t> work;
-  for(std::uint32_t slot = 0; slot < cut_tets.size(); ++slot)
-  {
-    work.push_back(slot);
-    decided[slot].tet = cut_tets[slot];
-  }
-  std::vector<bool> queued(cut_tets.size(), true);
+  std::vector<std::uint32_t> failing;
+  for(std::uint32_t slot = 0; slot < decided.size(); ++slot)
+    if(!decided[slot].meets_bound)
+      failing.push_back(slot);
+  if(failing.empty())
+    return result;
+
+  // Cut tetrahedra (slots of `decided`) around each node: only they can change when a node is snapped.
+  std::vector<std::array<std::size_t, 2> > node_slot;
+  node_slot.reserve(decided.size() * 4);
+  for(std::uint32_t slot = 0; slot < decided.size(); ++slot)
+    for(Node_id v : lattice.tets[decided[slot].tet])
+      node_slot.push_back({v, slot});
+  const Adjacency around(lattice.nodes.size(), node_slot);
+
+  std::vector<bool> queued(decided.size(), false);
   Cut_tet ct;
-  while(!work.empty())
+  while(!failing.empty())
   {
-    const std::uint32_t slot = work.front();
-    work.pop_front();
-    queued[slot] = false;
-    const std::uint32_t t = cut_tets[slot];
-    const std::array<int, 4> s = tet_signs(lattice, t, signs);
-    if(!stencil::is_cut_pattern(s))
-      continue;
-    const std::array<Node_id, 4>& tet = lattice.tets[t];
-    decompose_cut_tet(lattice, tet, s, cuts, ct);
-    decided[slot].decomposition = ct.decomposition;
-    decided[slot].steiner_point = ct.pos[stencil::steiner_vertex];
-    if(meets_angle_bound(ct.decomposition, ct.pos, bound_deg))
-      continue;
-    std::array<double, 6> positions{};
-    for(int e = 0; e < 6; ++e)
-      if(ct.edge_cut[e] != Cut_tet::no_cut)
-        positions[e] = cuts.edges[ct.edge_cut[e]].crossing.t();
-    const std::pair<int, double> snap = corner_to_snap(s, positions, [&](int i) { return tet[i]; });
-    const Node_id v = tet[snap.first];
-    signs[v] = 0;
-    ++result.nodes;
-    result.max_distance = (std::max)(result.max_distance, snap.second);
-    for(std::uint32_t k = first[v]; k < first[v + 1]; ++k)
-      if(!queued[around[k]])
-      {
-        queued[around[k]] = true;
-        work.push_back(around[k]);
-      }
+    std::vector<std::uint32_t> next;
+    for(const std::uint32_t slot : failing)
+    {
+      Decided_tet& d = decided[slot];
+      decide_cut_tet(lattice, cuts, signs, bound_deg, d, ct);
+      if(d.meets_bound)
+        continue;
+      const std::array<Node_id, 4>& tet = lattice.tets[d.tet];
+      std::array<double, 6> positions{};
+      for(int e = 0; e < 6; ++e)
+        if(d.edge_cut[e] != Decided_tet::no_cut)
+          positions[e] = cuts.edges[d.edge_cut[e]].crossing.t();
+      const std::pair<int, double> snap =
+        corner_to_snap(tet_signs(lattice, d.tet, signs), positions, [&](int i) { return tet[i]; });
+      const Node_id v = tet[snap.first];
+      signs[v] = 0;
+      ++result.nodes;
+      result.max_distance = (std::max)(result.max_distance, snap.second);
+      for(const std::size_t* k = around.begin(v); k != around.end(v); ++k)
+        if(!queued[*k])
+        {
+          queued[*k] = true;
+          next.push_back(std::uint32_t(*k));
+        }
+    }
+    std::sort(next.begin(), next.end());
+    for(const std::uint32_t slot : next)
+      queued[slot] = false;
+    failing = parallel_gather<std::uint32_t>(
+      next.size(), [&](std::size_t first, std::size_t last, std::vector<std::uint32_t>& out) {
+        Cut_tet scratch;
+        for(std::size_t i = first; i < last; ++i)
+        {
+          decide_cut_tet(lattice, cuts, signs, bound_deg, decided[next[i]], scratch);
+          if(!decided[next[i]].meets_bound)
+            out.push_back(next[i]);
+        }
+      });
   }
   return result;
 }
