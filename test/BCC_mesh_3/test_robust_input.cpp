@@ -27,6 +27,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -565,10 +566,12 @@ TEST(Robust_input, Scale_and_offset_invariance)
         EXPECT_LT(deviation, 1e-7 * (box.xmax() - box.xmin())) << st[0] << " " << st[1];
         const auto tets = canonical_tetrahedra(r.mesh);
         ASSERT_EQ(tets.size(), reference_tets.size()) << st[0] << " " << st[1];
-        std::size_t different = 0;
-        for(std::size_t i = 0; i < tets.size(); ++i)
-          different += tets[i] != reference_tets[i];
-        EXPECT_LE(different, tets.size() / 1000) << st[0] << " " << st[1];
+        std::vector<std::array<std::size_t, 5> > only_here;
+        std::set_difference(tets.begin(), tets.end(), reference_tets.begin(), reference_tets.end(),
+                            std::back_inserter(only_here));
+        std::cout << "[ robust   ] scale " << st[0] << ", offset " << st[1] << ": " << only_here.size() << " of "
+                  << tets.size() << " tetrahedra not in the reference mesh" << std::endl;
+        EXPECT_LE(only_here.size(), tets.size() / 1000) << st[0] << " " << st[1];
         EXPECT_NEAR(r.volume / (st[0] * st[0] * st[0]) / reference.volume, 1., 1e-3);
       }
     }

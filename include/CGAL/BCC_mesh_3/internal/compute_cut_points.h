@@ -63,7 +63,7 @@ void compute_cut_points(const Lattice& lattice, const std::vector<std::int8_t>& 
             keys.push_back(Cut_points::key(u, v));
         }
     });
-  std::sort(cuts.keys.begin(), cuts.keys.end());
+  parallel_sort(cuts.keys);
   cuts.keys.erase(std::unique(cuts.keys.begin(), cuts.keys.end()), cuts.keys.end());
 
   cuts.edges.resize(cuts.keys.size());

@@ -20,6 +20,7 @@
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 #include <tbb/task_arena.h>
 #endif
 
@@ -78,6 +79,17 @@ std::vector<T> parallel_gather(std::size_t n, const Block& block)
   for(auto& p : parts)
     all.insert(all.end(), std::make_move_iterator(p.begin()), std::make_move_iterator(p.end()));
   return all;
+}
+
+// Sorts values whose order is total (equal values are indistinguishable), so any sort gives the same bytes.
+template <class T>
+void parallel_sort(std::vector<T>& values)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::parallel_sort(values.begin(), values.end());
+#else
+  std::sort(values.begin(), values.end());
+#endif
 }
 
 } // namespace internal

@@ -26,14 +26,16 @@
 //      decrease and stays at or above the certified bound, and the vertex does not end farther from the
 //      input than it was beyond a slack (half the largest vertex distance, or 0.9 of the gap a pull closes).
 // Rule 3 makes the global minimum dihedral angle non-decreasing and never below the bound. Vertices move
-// one at a time in index order with the positions as updated so far (Gauss-Seidel): the result depends
-// on the soup and the input only, not on threads or timing. Only vertices on a face between two different
+// in index order with the positions as updated so far (Gauss-Seidel); the sweep runs level by level
+// (sweep_levels), the vertices of a level in parallel, which gives the same result as one at a time: it
+// depends on the soup and the input only, not on threads or timing. Only vertices on a face between two different
 // subdomain indices and not on the box hull move. doc/BCC_mesh_3/smoothing.md has the measured effect.
 
 #include <CGAL/BCC_mesh_3/Tetrahedron_soup.h>
 #include <CGAL/BCC_mesh_3/internal/adjacency.h>
 #include <CGAL/BCC_mesh_3/internal/coord3_operations.h>
 #include <CGAL/BCC_mesh_3/internal/dihedral_angles.h>
+#include <CGAL/BCC_mesh_3/internal/parallel.h>
 #include <CGAL/BCC_mesh_3/internal/soup_boundary_faces.h>
 
 #include <CGAL/AABB_traits.h>
@@ -133,6 +135,7 @@ class Boundary_smoother
   std::vector<std::size_t> m_vertices;                  // boundary vertices, increasing
   Adjacency m_vertex_triangles, m_vertex_tets, m_triangle_neighbours;
   double m_mean_edge_length;
+  std::vector<std::vector<std::size_t> > m_levels; // m_vertices by level of the sweep (sweep_levels)
 
   // The triangles oriented out of the input's interior,
   // each starting at its smallest vertex, in the order of their sorted vertex triples: the same list whichever
@@ -295,14 +298,18 @@ class Boundary_smoother
       return result;
     Triangle_tree<Kernel> tree(triangles.begin(), triangles.end());
     tree.accelerate_distance_queries();
-    for(const Coord3& q : input_vertices)
+    std::vector<typename Triangle_tree<Kernel>::Point_and_primitive_id> hits(input_vertices.size());
+    parallel_for_blocks(input_vertices.size(), [&](std::size_t first, std::size_t last) {
+      for(std::size_t i = first; i < last; ++i)
+        hits[i] = tree.closest_point_and_primitive(Point(input_vertices[i][0], input_vertices[i][1], input_vertices[i][2]));
+    }, 256);
+    for(std::size_t i = 0; i < input_vertices.size(); ++i)
     {
-      const auto hit = tree.closest_point_and_primitive(Point(q[0], q[1], q[2]));
-      const Coord3 pull = sub3(q, to_coord3(hit.first));
+      const Coord3 pull = sub3(input_vertices[i], to_coord3(hits[i].first));
       const double d = norm3(pull);
       if(!(d > min_distance))
         continue;
-      for(std::size_t v : m_triangles[triangle_of[std::size_t(hit.second - triangles.begin())]])
+      for(std::size_t v : m_triangles[triangle_of[std::size_t(hits[i].second - triangles.begin())]])
         if(d > longest[v])
         {
           longest[v] = d;
@@ -389,6 +396,29 @@ class Boundary_smoother
     return add3(x, scale3(1. / double(n), shift));
   }
 
+  // The levels of the sweep: a vertex's level is one more than the highest level of the smaller movable
+  // vertices it shares a tetrahedron with. A move reads only the vertex's star, so the vertices of one level
+  // move independently, each seeing its smaller neighbours moved and its larger ones not, exactly as in the
+  // sweep in index order: levels in turn, each in parallel, give that sweep's result to the bit.
+  std::vector<std::vector<std::size_t> > sweep_levels() const
+  {
+    std::vector<std::size_t> level(m_soup.points.size(), 0); // 0: not movable, or not reached yet
+    std::vector<std::vector<std::size_t> > levels;
+    for(const std::size_t v : m_vertices)
+    {
+      std::size_t l = 0;
+      for(const std::size_t* t = m_vertex_tets.begin(v); t != m_vertex_tets.end(v); ++t)
+        for(const std::size_t w : m_soup.tetrahedra[*t])
+          if(w < v)
+            l = (std::max)(l, level[w]);
+      level[v] = l + 1;
+      if(levels.size() <= l)
+        levels.resize(l + 1);
+      levels[l].push_back(v);
+    }
+    return levels;
+  }
+
   // the vertices of `triangles` not on the hull, increasing
   static std::vector<std::size_t> movable_vertices(const std::vector<std::array<std::size_t, 3> >& triangles,
                                                    const std::vector<char>& on_hull)
@@ -411,7 +441,7 @@ public:
       m_vertex_triangles(vertex_triangles(soup.points.size(), m_triangles)),
       m_vertex_tets(vertex_tets(soup, m_vertex_triangles)),
       m_triangle_neighbours(triangle_neighbours(m_triangles, m_vertex_triangles)),
-      m_mean_edge_length(mean_edge_length())
+      m_mean_edge_length(mean_edge_length()), m_levels(sweep_levels())
   {}
 
   const std::vector<std::size_t>& boundary_vertices() const { return m_vertices; }
@@ -420,20 +450,27 @@ public:
   std::size_t iterate(const Input_surface<Kernel>& input)
   {
     const std::vector<Coord3> normals = filtered_normals(area_normals());
-    double farthest = 0;
-    for(const std::size_t v : m_vertices)
-      farthest = (std::max)(farthest, input.distance(position(v)));
+    std::vector<double> distance(m_vertices.size());
+    parallel_for_blocks(m_vertices.size(), [&](std::size_t first, std::size_t last) {
+      for(std::size_t i = first; i < last; ++i)
+        distance[i] = input.distance(position(m_vertices[i]));
+    }, 256);
+    const double farthest = distance.empty() ? 0. : *std::max_element(distance.begin(), distance.end());
     const double slack = distance_slack * farthest;
     std::vector<char> has_pull;
     const std::vector<Coord3> pull = pulls(input.vertices(), attraction_distance * m_mean_edge_length, has_pull);
-    std::size_t moved = 0;
-    for(const std::size_t v : m_vertices)
-    {
-      const Coord3 target = has_pull[v] ? add3(position(v), pull[v]) : input.closest_point(normal_fit(v, normals));
-      if(move(v, target, input, has_pull[v] ? pull_slack * norm3(pull[v]) : slack))
-        ++moved;
-    }
-    return moved;
+    std::vector<char> moved(m_soup.points.size(), 0);
+    for(const std::vector<std::size_t>& level : m_levels)
+      parallel_for_blocks(level.size(), [&](std::size_t first, std::size_t last) {
+        for(std::size_t i = first; i < last; ++i)
+        {
+          const std::size_t v = level[i];
+          const Coord3 target =
+            has_pull[v] ? add3(position(v), pull[v]) : input.closest_point(normal_fit(v, normals));
+          moved[v] = move(v, target, input, has_pull[v] ? pull_slack * norm3(pull[v]) : slack);
+        }
+      }, 8);
+    return std::size_t(std::count(moved.begin(), moved.end(), 1));
   }
 };
 
