@@ -254,7 +254,8 @@ C3T3 soup_to_c3t3(const Tetrahedron_soup<Point_3>& soup, Statistics* stats)
   Real_timer timer;
   timer.start();
   C3T3 c3t3;
-  if(!build_c3t3(soup, c3t3))
+  // the mesher's tetrahedra fill the lattice box, a ball: the TDS self-check is left to the tests
+  if(!build_c3t3(soup, c3t3, false))
     throw std::runtime_error("BCC_mesh_3: the tetrahedra do not form a valid triangulation (please report)");
   if(stats)
     stats->timings_s.emplace_back("c3t3", timer.time());

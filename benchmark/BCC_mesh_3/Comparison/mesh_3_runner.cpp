@@ -16,8 +16,10 @@
 #include <CGAL/Mesh_criteria_3.h>
 #include <CGAL/Mesh_triangulation_3.h>
 #include <CGAL/Polyhedral_mesh_domain_with_features_3.h>
-#include <CGAL/exude_mesh_3.h>
+// make_mesh_3.h first: with CGAL_LINKED_WITH_TBB (which CGAL::BCC_mesh_3 brings), CGAL 5.5's Slivers_exuder.h
+// uses Mesh_3's work-sharing structures without including them, and only make_mesh_3.h pulls them in.
 #include <CGAL/make_mesh_3.h>
+#include <CGAL/exude_mesh_3.h>
 #include <CGAL/perturb_mesh_3.h>
 
 #include <boost/unordered_map.hpp>

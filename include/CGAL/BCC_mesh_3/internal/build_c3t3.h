@@ -263,8 +263,11 @@ Bare_point to_bare_point(const Point_3& p)
 // according to the triangulation's traits) or if a label has no integral patch encoding.
 // The geometry of the fill (that the tetrahedra do not overlap, that the hull is convex) is not
 // checked here beyond the orientation: `is_valid_tetrahedron_soup()` in validation.h does that.
+// `check_tds` false skips `tds().is_valid()` (a third of the time on a million tetrahedra): only for soups
+// that subdivide a ball by construction, such as the mesher's, where the face and hull checks leave
+// nothing for it to find (the tests still run it on every complex they build).
 template <class C3T3, class Point_3>
-bool build_c3t3(const Tetrahedron_soup<Point_3>& soup, C3T3& c3t3)
+bool build_c3t3(const Tetrahedron_soup<Point_3>& soup, C3T3& c3t3, bool check_tds = true)
 {
   typedef typename C3T3::Triangulation             Tr;
   typedef typename Tr::Triangulation_data_structure Tds;
@@ -387,10 +390,11 @@ bool build_c3t3(const Tetrahedron_soup<Point_3>& soup, C3T3& c3t3)
 
   // Combinatorial validity; with assertions on, CGAL asserts inside is_valid() instead of returning
   // false, so an assertion failure is taken as "invalid" as well.
-  bool valid = false;
+  bool valid = !check_tds;
   try
   {
-    valid = tds.is_valid();
+    if(check_tds)
+      valid = tds.is_valid();
   }
   catch(const CGAL::Failure_exception&)
   {

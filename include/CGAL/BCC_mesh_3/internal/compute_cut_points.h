@@ -26,6 +26,7 @@ struct Cut_edge
 {
   Node_id inside, outside;
   Crossing_parameter crossing;
+  double t; // crossing.t(), kept: it may need exact arithmetic, and every cut tetrahedron around the edge asks
 };
 
 // Cut edges sorted by their (smaller id, larger id) key, so lookups are deterministic binary searches.
@@ -76,6 +77,7 @@ void compute_cut_points(const Lattice& lattice, const std::vector<std::int8_t>& 
       cuts.edges[i].inside = u;
       cuts.edges[i].outside = v;
       cuts.edges[i].crossing = oracle.crossing(lattice.nodes[u], lattice.nodes[v]);
+      cuts.edges[i].t = cuts.edges[i].crossing.t();
     }
   }, 256);
 }

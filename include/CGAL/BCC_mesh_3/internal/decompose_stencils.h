@@ -149,7 +149,7 @@ inline int subdomain_of_side(bool inside, Domain domain)
 template <class Lattice>
 Coord3 cut_point_coordinates(const Lattice& lattice, const Cut_edge& c)
 {
-  const double t = c.crossing.t();
+  const double t = c.t;
   const Coord3& p = lattice.nodes[c.inside];
   const Coord3& q = lattice.nodes[c.outside];
   return {p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1]), p[2] + t * (q[2] - p[2])};

@@ -60,11 +60,14 @@ struct Crossing_parameter
   Exact_rational exact_a() const { return CGAL::abs(orientation_determinant<Exact_rational>(p)); }
   Exact_rational exact_b() const { return CGAL::abs(orientation_determinant<Exact_rational>(q)); }
 
-  // t from the inside end, rounded once (for constructing the cut point).
+  // t from the inside end, for constructing the cut point (no decision depends on it): the middle of the
+  // filtered quotient when that is narrower than t_tolerance, else the exact quotient rounded once. Either way
+  // the cut point lies within t_tolerance / 2 edge lengths of the exact crossing.
+  static constexpr double t_tolerance = 1e-12;
   double t() const
   {
     const Interval_nt<false> t_interval = a / (a + b);
-    if(t_interval.sup() - t_interval.inf() < 1e-15)
+    if(t_interval.sup() - t_interval.inf() < t_tolerance)
       return CGAL::to_double(t_interval);
     const Exact_rational ea = exact_a();
     return CGAL::to_double(ea / (ea + exact_b()));

@@ -109,7 +109,7 @@ Angle_bound_snaps snap_for_angle_bound(const Lattice& lattice, const Cut_points&
       std::array<double, 6> positions{};
       for(int e = 0; e < 6; ++e)
         if(d.edge_cut[e] != Decided_tet::no_cut)
-          positions[e] = cuts.edges[d.edge_cut[e]].crossing.t();
+          positions[e] = cuts.edges[d.edge_cut[e]].t;
       const std::pair<int, double> snap =
         corner_to_snap(tet_signs(lattice, d.tet, signs), positions, [&](int i) { return tet[i]; });
       const Node_id v = tet[snap.first];
