@@ -170,8 +170,9 @@ void expect_vertex_dimensions(const C& c3t3)
 
 // --- build_c3t3 and is_valid_c3t3 on valid soups -----------------------------------------------
 
-// min_dihedral_angle_deg skips atan2 for edges whose cosine rules them out; it must still return the
-// minimum of the six angles bit for bit (stencil choices and the certificate compare these numbers).
+// min_dihedral_angle_deg skips atan2 for edges whose cosine rules them out, and the capped version (the
+// smoothing's) whole tetrahedra; they must still return the minimum of the six angles, or that capped, bit for
+// bit (stencil choices, the certificate and the smoothing's acceptance compare these numbers).
 TEST(DihedralAngles, MinimumIsTheSmallestOfTheSixToTheBit)
 {
   namespace I = CGAL::BCC_mesh_3::internal;
@@ -204,6 +205,12 @@ TEST(DihedralAngles, MinimumIsTheSmallestOfTheSixToTheBit)
     const double m = I::min_dihedral_angle_deg(t[0], t[1], t[2], t[3]);
     ASSERT_EQ(m, *std::min_element(a.begin(), a.end())) << t[0][0] << " " << t[3][2];
     valid += m > 0;
+    // capped at the angle itself, at values around it and at far ones: min(angle, cap) to the bit
+    for(const double cap : {m, std::nextafter(m, 0.), std::nextafter(m, 180.), m + 1e-9, m - 1e-9, m * 1.5, m / 2, 180.})
+    {
+      const double capped = I::min_dihedral_angle_deg_capped(t[0], t[1], t[2], t[3], cap, std::cos(cap * CGAL_PI / 180));
+      ASSERT_EQ(capped, (std::min)(m, cap)) << "cap " << cap << " angle " << m;
+    }
   }
   EXPECT_GT(valid, tets.size() / 3);
 }

@@ -93,14 +93,17 @@ std::array<double, 6> dihedral_angles_deg(const Coord3& p0, const Coord3& p1,
 // largest by more than this has an angle larger than the smallest by more than any rounding of atan2.
 constexpr double min_angle_cosine_margin = 1e-12;
 
-// The minimum of dihedral_angles_deg, to the bit. The smallest angle has the largest cosine, so atan2 (the
-// bulk of the cost) runs only for the edges whose cosine is within the margin of the largest: usually one.
+// min(min_dihedral_angle_deg(p0, p1, p2, p3), upper), to the bit, given cos_upper = cos(upper) (rounded any way:
+// the margin covers it). The smallest angle has the largest cosine, so atan2 (the bulk of the cost) runs only for
+// the edges whose cosine is within the margin of the largest, and not at all when even the largest is below
+// cos(upper) by the margin: the tetrahedron's angles are then all larger than `upper`.
 template <class Coord3>
-double min_dihedral_angle_deg(const Coord3& p0, const Coord3& p1, const Coord3& p2, const Coord3& p3)
+double min_dihedral_angle_deg_capped(const Coord3& p0, const Coord3& p1, const Coord3& p2, const Coord3& p3,
+                                     double upper, double cos_upper)
 {
   const Tet_normals<double> t = tet_normals<double>(p0, p1, p2, p3);
   if(!(t.six_volume > 0))
-    return 0;
+    return (std::min)(0., upper);
   std::array<double, 4> length;
   for(int k = 0; k < 4; ++k)
     length[k] = std::sqrt(vector_dot(t.n[k], t.n[k]));
@@ -112,11 +115,20 @@ double min_dihedral_angle_deg(const Coord3& p0, const Coord3& p1, const Coord3& 
     cosine[e] = -face_normal_sign[k] * face_normal_sign[l] * vector_dot(t.n[k], t.n[l]) / (length[k] * length[l]);
     largest = (std::max)(largest, cosine[e]);
   }
-  double smallest = 180;
+  if(largest < cos_upper - min_angle_cosine_margin)
+    return upper;
+  double smallest = upper;
   for(int e = 0; e < 6; ++e)
     if(cosine[e] >= largest - min_angle_cosine_margin)
       smallest = (std::min)(smallest, edge_dihedral_angle_deg(t, e));
   return smallest;
+}
+
+// The minimum of dihedral_angles_deg, to the bit.
+template <class Coord3>
+double min_dihedral_angle_deg(const Coord3& p0, const Coord3& p1, const Coord3& p2, const Coord3& p3)
+{
+  return min_dihedral_angle_deg_capped(p0, p1, p2, p3, 180., -1.);
 }
 
 // Whether every dihedral angle of p0p1p2p3 is certainly larger than `bound_deg` (in (0, 90)), decided

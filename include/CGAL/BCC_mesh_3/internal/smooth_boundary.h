@@ -117,7 +117,6 @@ public:
   {
     return std::sqrt(CGAL::to_double(m_tree.squared_distance(to_point(p), to_point(hint))));
   }
-  double distance(const Coord3& p) const { return distance(p, closest_point(p)); }
 };
 
 template <class Point_3>
@@ -216,7 +215,7 @@ class Boundary_smoother
   double star_min_angle(const std::size_t v, const Coord3& x, const double enough = -1) const
   {
     const Point px(x[0], x[1], x[2]);
-    double result = 180;
+    double result = 180, cos_result = -1; // cos_result: what min_dihedral_angle_deg_capped needs to skip tetrahedra
     for(const std::size_t* t = m_vertex_tets.begin(v); t != m_vertex_tets.end(v); ++t)
     {
       std::array<Point, 4> p;
@@ -229,7 +228,12 @@ class Boundary_smoother
       }
       if(Orientation_3()(p[0], p[1], p[2], p[3]) != POSITIVE)
         return -1;
-      result = (std::min)(result, min_dihedral_angle_deg(c[0], c[1], c[2], c[3]));
+      const double a = min_dihedral_angle_deg_capped(c[0], c[1], c[2], c[3], result, cos_result);
+      if(a < result)
+      {
+        result = a;
+        cos_result = std::cos(result * (3.14159265358979323846 / 180.));
+      }
       if(result < enough)
         return result;
     }
@@ -336,10 +340,10 @@ class Boundary_smoother
 
   // Moves v by `step`, or half or a quarter or an eighth of it, if rule 3 accepts and v does not end
   // farther from the input than max(its distance now, `slack`); returns whether it moved.
-  bool try_step(const std::size_t v, const Coord3& x, const double before, const Coord3& step,
+  // `near_x`: the input's closest point to x.
+  bool try_step(const std::size_t v, const Coord3& x, const Coord3& near_x, const double before, const Coord3& step,
                 const Input_surface<Kernel>& input, const double slack)
   {
-    const Coord3 near_x = input.closest_point(x);
     const double max_distance = (std::max)(norm3(sub3(x, near_x)), slack);
     const double needed = (std::max)(before, m_bound_deg);
     for(const double s : {1., 0.5, 0.25, 0.125})
@@ -357,18 +361,20 @@ class Boundary_smoother
   // Moves v toward x + step as far as rule 3 allows. When the step itself lowers the smallest angle
   // around v, its part along the gradient of that angle is removed: the rest still gets closer to the
   // target (it is the step's projection onto the half-space of directions that do not lower the angle).
-  bool move(const std::size_t v, const Coord3& target, const Input_surface<Kernel>& input, const double slack)
+  // `near_v`: the input's closest point to v's position.
+  bool move(const std::size_t v, const Coord3& near_v, const Coord3& target, const Input_surface<Kernel>& input,
+            const double slack)
   {
     const Coord3 x = position(v);
     const Coord3 step = sub3(target, x);
     if(!(norm3(step) > negligible_step * m_mean_edge_length))
       return false;
     const double before = star_min_angle(v, x);
-    if(try_step(v, x, before, step, input, slack))
+    if(try_step(v, x, near_v, before, step, input, slack))
       return true;
     const Coord3 g = star_min_angle_gradient(v, x, gradient_step * m_mean_edge_length);
     const double gg = dot3(g, g), gs = dot3(g, step);
-    return gg > 0 && gs < 0 && try_step(v, x, before, sub3(step, scale3(gs / gg, g)), input, slack);
+    return gg > 0 && gs < 0 && try_step(v, x, near_v, before, sub3(step, scale3(gs / gg, g)), input, slack);
   }
 
   // the mean length of the boundary edges (each counted once per triangle side)
@@ -450,10 +456,16 @@ public:
   std::size_t iterate(const Input_surface<Kernel>& input)
   {
     const std::vector<Coord3> normals = filtered_normals(area_normals());
+    // A vertex moves once an iteration, so these closest points still hold when its turn comes.
+    std::vector<Coord3> nearest(m_soup.points.size());
     std::vector<double> distance(m_vertices.size());
     parallel_for_blocks(m_vertices.size(), [&](std::size_t first, std::size_t last) {
       for(std::size_t i = first; i < last; ++i)
-        distance[i] = input.distance(position(m_vertices[i]));
+      {
+        const std::size_t v = m_vertices[i];
+        nearest[v] = input.closest_point(position(v));
+        distance[i] = input.distance(position(v), nearest[v]);
+      }
     }, 256);
     const double farthest = distance.empty() ? 0. : *std::max_element(distance.begin(), distance.end());
     const double slack = distance_slack * farthest;
@@ -467,7 +479,7 @@ public:
           const std::size_t v = level[i];
           const Coord3 target =
             has_pull[v] ? add3(position(v), pull[v]) : input.closest_point(normal_fit(v, normals));
-          moved[v] = move(v, target, input, has_pull[v] ? pull_slack * norm3(pull[v]) : slack);
+          moved[v] = move(v, nearest[v], target, input, has_pull[v] ? pull_slack * norm3(pull[v]) : slack);
         }
       }, 8);
     return std::size_t(std::count(moved.begin(), moved.end(), 1));
