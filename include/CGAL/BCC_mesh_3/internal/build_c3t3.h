@@ -248,6 +248,21 @@ Bare_point to_bare_point(const Point_3& p)
 // build_c3t3
 // ---------------------------------------------------------------------------------------------
 
+// `tds.is_valid()`; with assertions on, CGAL asserts inside is_valid() instead of returning false, so an
+// assertion failure is taken as "invalid" as well.
+template <class Tds>
+bool tds_is_valid(const Tds& tds)
+{
+  try
+  {
+    return tds.is_valid();
+  }
+  catch(const CGAL::Failure_exception&)
+  {
+    return false;
+  }
+}
+
 // Fills `c3t3` with the soup: its triangulation has exactly the soup's tetrahedra as finite cells
 // (also those with index 0, so that the data structure closes with the infinite vertex, which needs
 // the tetrahedra to fill a convex region: the lattice box), plus one infinite cell per hull triangle.
@@ -388,19 +403,7 @@ bool build_c3t3(const Tetrahedron_soup<Point_3>& soup, C3T3& c3t3, bool check_td
     tds.set_adjacency(infinite_cells[e0.cell], e0.i, infinite_cells[e1.cell], e1.i);
   }
 
-  // Combinatorial validity; with assertions on, CGAL asserts inside is_valid() instead of returning
-  // false, so an assertion failure is taken as "invalid" as well.
-  bool valid = !check_tds;
-  try
-  {
-    if(check_tds)
-      valid = tds.is_valid();
-  }
-  catch(const CGAL::Failure_exception&)
-  {
-    valid = false;
-  }
-  if(!valid)
+  if(check_tds && !tds_is_valid(tds))
     return fail();
 
   // the complex: cells, facets, vertex dimensions and indices

@@ -231,16 +231,7 @@ bool is_valid_c3t3(const C3T3& c3t3, std::string* why = nullptr)
 
   if(tr.dimension() != 3)
     return validation_failure(why, "the triangulation has dimension " + std::to_string(tr.dimension()));
-  bool valid = false;
-  try
-  {
-    valid = tr.tds().is_valid();
-  }
-  catch(const CGAL::Failure_exception&)
-  {
-    valid = false;
-  }
-  if(!valid)
+  if(!tds_is_valid(tr.tds()))
     return validation_failure(why, "tds().is_valid() failed");
 
   const typename Tr::Geom_traits::Orientation_3 orientation = tr.geom_traits().orientation_3_object();
