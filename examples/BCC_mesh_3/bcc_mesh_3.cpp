@@ -6,7 +6,8 @@
 // bcc_mesh_3: the command-line tool of BCC_mesh_3.
 //
 //   bcc_mesh_3 [INPUT] [-o OUT] [--max-depth D] [--lambda L] [--domain inside|outside|both]
-//              [--min-depth D] [--flatness F] [--uniform-surface] [--no-grading] [--angle-bound DEG]
+//              [--min-depth D] [--flatness F] [--face-size-rule none|stop-at-face-size|split-long-faces]
+//              [--max-cell-size H] [--uniform-surface] [--no-grading] [--angle-bound DEG]
 //              [--inside-test auto|exact|winding-number]
 //              [--no-smooth] [--smooth-iterations N] [--threads N] [--report FILE.json] [--histogram FILE.svg]
 //              [--quiet]
@@ -66,7 +67,8 @@ typedef std::vector<std::pair<std::string, double> > Timings;
 
 const char* const usage_line =
   "usage: bcc_mesh_3 [INPUT] [-o OUT] [--max-depth D] [--lambda L] [--domain inside|outside|both] "
-  "[--min-depth D] [--flatness F] [--uniform-surface] [--no-grading] [--angle-bound DEG] "
+  "[--min-depth D] [--flatness F] [--face-size-rule none|stop-at-face-size|split-long-faces] "
+  "[--max-cell-size H] [--uniform-surface] [--no-grading] [--angle-bound DEG] "
   "[--inside-test auto|exact|winding-number] "
   "[--no-smooth] [--smooth-iterations N] [--threads N] [--report FILE.json] [--histogram FILE.svg] [--quiet]";
 
@@ -98,6 +100,8 @@ struct Options
   int min_depth = BCC::internal::Mesher_settings().min_depth;
   double flatness = BCC::internal::Mesher_settings().flatness;
   bool uniform_surface = false;
+  BCC::Face_size_rule face_size_rule = BCC::internal::Mesher_settings().face_size_rule;
+  double max_cell_size = 0; // 0: no sizing field
   bool grading = true;
   double angle_bound = -1; // negative: the library's default for the lattice mode
   BCC::Inside_test inside_test = BCC::Inside_test::AUTOMATIC;
@@ -114,6 +118,19 @@ struct Options
 const char* domain_name(const BCC::Domain d)
 {
   return d == BCC::Domain::INSIDE ? "inside" : (d == BCC::Domain::OUTSIDE ? "outside" : "both");
+}
+
+const std::pair<const char*, BCC::Face_size_rule> face_size_rule_names[] = {
+  {"none", BCC::Face_size_rule::NONE},
+  {"stop-at-face-size", BCC::Face_size_rule::STOP_AT_FACE_SIZE},
+  {"split-long-faces", BCC::Face_size_rule::SPLIT_LONG_FACES}};
+
+const char* face_size_rule_name(const BCC::Face_size_rule r)
+{
+  for(const auto& n : face_size_rule_names)
+    if(n.second == r)
+      return n.first;
+  return "";
 }
 
 std::string lowercase_extension(const std::string& file)
@@ -180,6 +197,19 @@ std::string set_option(const std::string& flag, const std::string& value, Option
   if(flag == "--flatness")
     return (parse_double(value, o.flatness) && o.flatness >= 0)
              ? "" : "--flatness: '" + value + "' is not a number >= 0";
+  if(flag == "--max-cell-size")
+    return (parse_double(value, o.max_cell_size) && o.max_cell_size > 0)
+             ? "" : "--max-cell-size: '" + value + "' is not a number > 0";
+  if(flag == "--face-size-rule")
+  {
+    for(const auto& n : face_size_rule_names)
+      if(value == n.first)
+      {
+        o.face_size_rule = n.second;
+        return "";
+      }
+    return "--face-size-rule: '" + value + "' is not one of none, stop-at-face-size, split-long-faces";
+  }
   if(flag == "--inside-test")
   {
     const std::pair<const char*, BCC::Inside_test> names[] = {{"auto", BCC::Inside_test::AUTOMATIC},
@@ -239,7 +269,8 @@ Options parse_arguments(const std::vector<std::string>& args)
       o.help = true;
     else if(a == "-o" || a == "--report" || a == "--max-depth" || a == "--lambda" || a == "--domain" ||
             a == "--min-depth" || a == "--flatness" || a == "--angle-bound" || a == "--inside-test" ||
-            a == "--smooth-iterations" || a == "--threads" || a == "--histogram")
+            a == "--smooth-iterations" || a == "--threads" || a == "--histogram" || a == "--face-size-rule" ||
+            a == "--max-cell-size")
     {
       if(i + 1 == args.size())
         note(a + ": missing value", "");
@@ -529,6 +560,8 @@ void write_report(const Result& r, const Options& o, Pending_file& report)
   field("domain", json_string(domain_name(o.domain)));
   field("min_depth", std::to_string(o.min_depth));
   field("flatness", json_number(o.flatness));
+  field("face_size_rule", json_string(face_size_rule_name(o.face_size_rule)));
+  field("max_cell_size", o.max_cell_size > 0 ? json_number(o.max_cell_size) : "null");
   field("uniform_surface", o.uniform_surface ? "true" : "false");
   field("grading", o.grading ? "true" : "false");
   field("angle_bound_deg", json_number(r.stats.certified_min_dihedral_deg));
@@ -632,12 +665,15 @@ void run(const Options& o, std::string& subject)
   r.timings.emplace_back("read", lap(timer));
 
   progress(o, "meshing");
+  BCC::Sizing_field sizing; // --max-cell-size: a constant field
+  if(o.max_cell_size > 0)
+    sizing = [h = o.max_cell_size](const K::Point_3&) { return h; };
   const Soup soup = BCC::make_tetrahedron_soup(
     in.points, in.polygons,
     CGAL::parameters::lambda(o.lambda).max_depth(o.max_depth).domain(o.domain).statistics(&r.stats)
       .min_depth(o.min_depth).flatness(o.flatness).uniform_surface(o.uniform_surface).grading(o.grading)
-      .angle_bound(o.angle_bound).inside_test(o.inside_test).smoothing(o.smoothing)
-      .smoothing_iterations(o.smoothing_iterations).threads(o.threads));
+      .face_size_rule(o.face_size_rule).sizing_field(sizing).angle_bound(o.angle_bound).inside_test(o.inside_test)
+      .smoothing(o.smoothing).smoothing_iterations(o.smoothing_iterations).threads(o.threads));
   // The library times its stages from the oracle on; what comes before (soup repair, orientation, conversion to a
   // Surface_mesh) is the rest of the call.
   double stages_s = 0;

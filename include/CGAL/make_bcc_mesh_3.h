@@ -54,6 +54,8 @@ Mesher_settings mesher_settings(const NamedParameters& np)
   s.min_depth = choose_parameter(get_parameter(np, internal_np::min_depth), s.min_depth);
   s.flatness = choose_parameter(get_parameter(np, internal_np::flatness), s.flatness);
   s.uniform_surface = choose_parameter(get_parameter(np, internal_np::uniform_surface), s.uniform_surface);
+  s.face_size_rule = choose_parameter(get_parameter(np, internal_np::face_size_rule), s.face_size_rule);
+  s.sizing_field = choose_parameter(get_parameter(np, internal_np::sizing_field), s.sizing_field);
   s.grading = choose_parameter(get_parameter(np, internal_np::grading), s.grading);
   s.angle_bound_deg = choose_parameter(get_parameter(np, internal_np::angle_bound), s.angle_bound_deg);
   s.domain = choose_parameter(get_parameter(np, internal_np::domain), s.domain);
@@ -359,6 +361,22 @@ auto make_tetrahedron_soup(const PointRange& points, const PolygonRange& polygon
 ///       uniform boundary mode); the interior still coarsens}
 ///     \cgalParamType{`bool`}
 ///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_size_rule}
+///     \cgalParamDescription{whether the size of the input's triangles steers the octree: `NONE` leaves the
+///       flatness test alone; `STOP_AT_FACE_SIZE` (the paper's rule) lets it split a surface cell only while an
+///       input triangle lies wholly inside it; `SPLIT_LONG_FACES` also splits a cell while an input triangle in
+///       it is longer than its side}
+///     \cgalParamType{`CGAL::BCC_mesh_3::Face_size_rule`}
+///     \cgalParamDefault{`Face_size_rule::NONE`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{sizing_field}
+///     \cgalParamDescription{largest cell side wanted at a point (input units): any octree cell whose side exceeds
+///       the field at its centre is split, down to `max_depth`, near the surface or not}
+///     \cgalParamType{`CGAL::BCC_mesh_3::Sizing_field`, any callable `double(const CGAL::Epick::Point_3&)`}
+///     \cgalParamDefault{none}
+///     \cgalParamExtra{must return positive finite sizes (else `std::invalid_argument`); ignored when
+///       `grading` is `false`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{grading}
 ///     \cgalParamDescription{if `false`, the uniform BCC lattice of depth `max_depth` is used, with no octree}

@@ -6,8 +6,9 @@
 // What the octree grading does to the mesh (issue 3):
 //   (a) on bunny00 at max depth 7 the graded mesh has at most a third of the tetrahedra of the uniform
 //       lattice's, both valid and above their certified bounds;
-//   (b) on fandisk (depth 6) the boundary edges are shorter where the input is curved than where it is
-//       flat (internal/grading_measures.h), and more so than without grading.
+//   (b) on fandisk and elephant (depth 6) the boundary edges are shorter where the input is curved than where
+//       it is flat (internal/grading_measures.h), and more so than without grading;
+//   (c) a sizing field bounds the size of every tetrahedron, inside the domain too.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -21,6 +22,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <string>
 
@@ -69,30 +71,67 @@ TEST(BCC_adaptivity, bunny_depth_7_graded_has_at_most_a_third_of_the_uniform_tet
   EXPECT_LE(3 * graded_tets, uniform_tets);
 }
 
-class Curved_mesh : public ::testing::TestWithParam<std::string> {};
+struct Curved_case
+{
+  const char* mesh;
+  double max_ratio; // measured at depth 6 (default face-size rule NONE): fandisk 0.59, elephant 0.95
+};
+
+class Curved_mesh : public ::testing::TestWithParam<Curved_case> {};
 
 TEST_P(Curved_mesh, boundary_edges_are_shorter_where_the_input_is_curved)
 {
-  const Mesh input = test_meshes::read_mesh<Mesh>(test_meshes::public_mesh_path(GetParam()));
+  const std::string name = GetParam().mesh;
+  const Mesh input = test_meshes::read_mesh<Mesh>(test_meshes::public_mesh_path(name));
   Statistics graded_stats, uniform_stats;
   const Soup graded = CGAL::BCC_mesh_3::make_tetrahedron_soup(input, BP::max_depth(6).statistics(&graded_stats));
-  expect_valid_and_certified(graded, graded_stats, GetParam());
+  expect_valid_and_certified(graded, graded_stats, name);
   const BI::Curvature_grading g = BI::curvature_grading(graded, input, K());
   const Soup uniform =
     CGAL::BCC_mesh_3::make_tetrahedron_soup(input, BP::max_depth(6).grading(false).statistics(&uniform_stats));
   const BI::Curvature_grading u = BI::curvature_grading(uniform, input, K());
-  std::cout << GetParam() << " depth 6: mean boundary edge curved / flat tenth " << g.curved_mean_edge << " / "
+  std::cout << name << " depth 6: mean boundary edge curved / flat tenth " << g.curved_mean_edge << " / "
             << g.flat_mean_edge << " = " << g.ratio() << " (no grading: " << u.ratio() << ")\n";
   ASSERT_GT(g.boundary_triangles, 100u);
-  EXPECT_LT(g.ratio(), 0.75);
+  EXPECT_LT(g.ratio(), GetParam().max_ratio);
   EXPECT_LT(g.ratio(), u.ratio());
 }
 
-// fandisk (flat faces, sharp creases) grades by curvature. elephant does not at the default settings:
-// its faces are larger than the cells near the surface from depth 5 on, so the face-size rule refines
-// every surface cell to max_depth (measured ratios: 1.02 at depth 5, 1.01 at 6, 1.00 at 7; without the
-// face-size rule 0.95 at depth 6); doc/BCC_mesh_3/adaptivity.md.
-INSTANTIATE_TEST_SUITE_P(BCC_adaptivity, Curved_mesh, ::testing::Values("fandisk"),
-                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+// fandisk: flat faces and sharp creases; elephant: coarse and curved almost everywhere (69% of its edges bend by
+// more than the flatness threshold), with faces longer than the finest cells, which the SPLIT_LONG_FACES rule
+// refines uniformly (ratio 1.01; doc/BCC_mesh_3/decisions.md, "Face-size rule").
+INSTANTIATE_TEST_SUITE_P(BCC_adaptivity, Curved_mesh,
+                         ::testing::Values(Curved_case{"fandisk", 0.7}, Curved_case{"elephant", 0.98}),
+                         [](const ::testing::TestParamInfo<Curved_case>& info) { return std::string(info.param.mesh); });
+
+double longest_edge(const Soup& soup)
+{
+  double longest2 = 0;
+  for(std::size_t t = 0; t < soup.tetrahedra.size(); ++t)
+    for(int i = 0; i < 4; ++i)
+      for(int j = i + 1; j < 4; ++j)
+        longest2 = (std::max)(longest2, CGAL::to_double(CGAL::squared_distance(soup.points[soup.tetrahedra[t][i]],
+                                                                                soup.points[soup.tetrahedra[t][j]])));
+  return std::sqrt(longest2);
+}
+
+// Every lattice tetrahedron lies in one leaf or in two face-adjacent leaves, so with leaves no larger than h its
+// edges are at most the diameter of an h x h x 2h box, sqrt(6) h; cutting only shortens them.
+TEST(BCC_adaptivity, sizing_field_bounds_every_tetrahedron)
+{
+  const Mesh input = test_meshes::read_mesh<Mesh>(BCC_DEFAULT_SURFACE);
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(input);
+  const double h = (box.xmax() - box.xmin()) / 16;
+  Statistics plain_stats, sized_stats;
+  const Soup plain = CGAL::BCC_mesh_3::make_tetrahedron_soup(input, BP::max_depth(6).statistics(&plain_stats));
+  const Soup sized = CGAL::BCC_mesh_3::make_tetrahedron_soup(
+    input, BP::max_depth(6).sizing_field([h](const K::Point_3&) { return h; }).statistics(&sized_stats));
+  expect_valid_and_certified(sized, sized_stats, "sized");
+  std::cout << "default surface depth 6: longest edge " << longest_edge(plain) << " without, " << longest_edge(sized)
+            << " with a sizing field of " << h << "; tets " << inside_tets(plain) << " / " << inside_tets(sized) << "\n";
+  EXPECT_GT(longest_edge(plain), std::sqrt(6.) * h); // the field changes something
+  EXPECT_LE(longest_edge(sized), std::sqrt(6.) * h);
+  EXPECT_GT(inside_tets(sized), inside_tets(plain));
+}
 
 } // namespace

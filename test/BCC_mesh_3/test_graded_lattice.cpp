@@ -31,6 +31,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
@@ -549,7 +550,7 @@ TEST(GradedLattice, UniformSurfaceOption)
   // a very loose flatness threshold and no size rule: only min_depth drives the refinement
   s.uniform_surface = false;
   s.flatness = 10;
-  s.split_faces_larger_than_cell = false;
+  s.face_size_rule = CGAL::BCC_mesh_3::Face_size_rule::NONE;
   s.min_depth = 3;
   I::build_octree(tris, bbox, s, t);
   // Depth 3 near the surface, except where it meets the cells on the cube's boundary: those are refined to
@@ -574,6 +575,121 @@ TEST(GradedLattice, UniformSurfaceOption)
   }
   EXPECT_GT(boundary_leaves_on_surface, 0u); // the bbox extremes touch the margin cells
   expect_balanced(t);
+}
+
+// The regular octahedron |x| + |y| + |z| = 1: eight faces as large as the surface, sharp creases.
+std::vector<Triangle> octahedron()
+{
+  std::vector<Triangle> tris;
+  for(int sx : {-1, 1})
+    for(int sy : {-1, 1})
+      for(int sz : {-1, 1})
+      {
+        Triangle t = {{{double(sx), 0, 0}, {0, double(sy), 0}, {0, 0, double(sz)}}};
+        if(sx * sy * sz < 0)
+          std::swap(t[1], t[2]); // outward orientation
+        tris.push_back(t);
+      }
+  return tris;
+}
+
+std::int32_t leaf_at(const I::Bcc_octree& t, const std::array<double, 3>& p)
+{
+  const double per_unit = double(t.finest_per_side()) / t.cube_side;
+  return t.locate(std::int64_t((p[0] - t.origin[0]) * per_unit), std::int64_t((p[1] - t.origin[1]) * per_unit),
+                  std::int64_t((p[2] - t.origin[2]) * per_unit));
+}
+
+// Every leaf of `coarse` is a union of leaves of `fine`.
+void expect_refines(const I::Bcc_octree& fine, const I::Bcc_octree& coarse, const std::string& what)
+{
+  std::size_t bad = 0;
+  for(std::uint32_t c : coarse.leaves())
+  {
+    const auto& cell = coarse.cells[c];
+    if(fine.cells[fine.locate(cell.min[0], cell.min[1], cell.min[2])].depth < cell.depth)
+      ++bad;
+  }
+  EXPECT_EQ(bad, 0u) << what;
+}
+
+// Paper section 3.1: the flatness test splits a cell only while it holds a whole input triangle, so the surface
+// cells stop at the input's triangle size. On the octahedron a crease far from the vertices (which meet the cube's
+// margin cells and go to max_depth) stays coarse; without that rule, or with the "face longer than the cell" rule,
+// the crease goes to max_depth. The three trees are nested: STOP_AT_FACE_SIZE only adds a condition to the
+// flatness test, SPLIT_LONG_FACES only adds a reason to split.
+TEST(GradedLattice, FaceSizeRules)
+{
+  const std::vector<Triangle> tris = octahedron();
+  const CGAL::Bbox_3 bbox(-1, -1, -1, 1, 1, 1);
+  const std::array<double, 3> crease_midpoint = {0.5, 0.5, 0.}, face_centre = {1. / 3, 1. / 3, 1. / 3};
+  using Rule = CGAL::BCC_mesh_3::Face_size_rule;
+  I::Octree_settings s;
+  s.max_depth = 6;
+  s.flatness = 0.1;
+  I::Bcc_octree holds, none, longer;
+  s.face_size_rule = Rule::STOP_AT_FACE_SIZE;
+  I::build_octree(tris, bbox, s, holds);
+  s.face_size_rule = Rule::NONE;
+  I::build_octree(tris, bbox, s, none);
+  s.face_size_rule = Rule::SPLIT_LONG_FACES;
+  I::build_octree(tris, bbox, s, longer);
+  for(const I::Bcc_octree* t : {&holds, &none, &longer})
+    expect_balanced(*t);
+
+  EXPECT_LE(holds.cells[leaf_at(holds, crease_midpoint)].depth, 3);
+  EXPECT_EQ(none.cells[leaf_at(none, crease_midpoint)].depth, 6);
+  EXPECT_EQ(longer.cells[leaf_at(longer, crease_midpoint)].depth, 6);
+  // a flat face's interior: coarse unless every cell smaller than the faces is split
+  EXPECT_LE(none.cells[leaf_at(none, face_centre)].depth, 3);
+  EXPECT_EQ(longer.cells[leaf_at(longer, face_centre)].depth, 6);
+  expect_refines(none, holds, "NONE refines STOP_AT_FACE_SIZE");
+  expect_refines(longer, none, "SPLIT_LONG_FACES refines NONE");
+  EXPECT_LT(holds.cells.size(), none.cells.size());
+  EXPECT_LT(none.cells.size(), longer.cells.size());
+}
+
+// Every leaf is no larger than the sizing field at its centre (or at max_depth), away from the surface too.
+TEST(GradedLattice, SizingFieldBoundsEveryLeaf)
+{
+  const std::vector<Triangle> tris = octahedron();
+  const CGAL::Bbox_3 bbox(-1, -1, -1, 1, 1, 1);
+  I::Octree_settings s;
+  s.max_depth = 6;
+  I::Bcc_octree plain, sized;
+  I::build_octree(tris, bbox, s, plain);
+  // fine in the half x < 0, coarse (no constraint at this depth) elsewhere
+  s.sizing_field = [](const CGAL::Epick::Point_3& p) { return p.x() < 0 ? 0.1 : 10.; };
+  I::build_octree(tris, bbox, s, sized);
+  expect_balanced(sized);
+  expect_refines(sized, plain, "the sizing field only splits");
+  std::size_t fine_interior_leaves = 0;
+  const double finest = sized.cube_side / double(sized.finest_per_side());
+  for(std::uint32_t c : sized.leaves())
+  {
+    const CGAL::Bbox_3 box = sized.cell_bbox(c);
+    const double side = box.xmax() - box.xmin(), centre_x = (box.xmin() + box.xmax()) / 2;
+    if(sized.cells[c].depth < s.max_depth)
+      EXPECT_LE(side, centre_x < 0 ? 0.1 : 10.) << "leaf " << c;
+    if(centre_x < 0 && !sized.cells[c].touches_surface && side <= 0.1 && side > finest)
+      ++fine_interior_leaves;
+  }
+  EXPECT_GT(fine_interior_leaves, 0u);
+  EXPECT_GT(sized.cells.size(), plain.cells.size());
+}
+
+TEST(GradedLattice, SizingFieldMustBePositiveAndFinite)
+{
+  const std::vector<Triangle> tris = octahedron();
+  const CGAL::Bbox_3 bbox(-1, -1, -1, 1, 1, 1);
+  I::Octree_settings s;
+  s.max_depth = 4;
+  I::Bcc_octree t;
+  for(double bad : {0., -1., std::nan(""), HUGE_VAL})
+  {
+    s.sizing_field = [bad](const CGAL::Epick::Point_3&) { return bad; };
+    EXPECT_THROW(I::build_octree(tris, bbox, s, t), std::invalid_argument) << bad;
+  }
 }
 
 } // namespace

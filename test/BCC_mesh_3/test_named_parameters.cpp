@@ -153,6 +153,17 @@ TEST(BCCNamedParameters, EachOptionRoundTrips)
   EXPECT_EQ(choose_parameter(get_parameter(CGAL::parameters::flatness(0.05), np_::flatness), 0.1), 0.05);
   EXPECT_TRUE(choose_parameter(get_parameter(CGAL::parameters::uniform_surface(true), np_::uniform_surface), false));
   EXPECT_FALSE(choose_parameter(get_parameter(CGAL::parameters::grading(false), np_::grading), true));
+  EXPECT_EQ(choose_parameter(get_parameter(CGAL::parameters::face_size_rule(CGAL::BCC_mesh_3::Face_size_rule::SPLIT_LONG_FACES),
+                                           np_::face_size_rule),
+                             CGAL::BCC_mesh_3::Face_size_rule::NONE),
+            CGAL::BCC_mesh_3::Face_size_rule::SPLIT_LONG_FACES);
+  // a lambda is stored as the Sizing_field it converts to
+  const CGAL::BCC_mesh_3::Sizing_field field = choose_parameter(
+    get_parameter(CGAL::parameters::sizing_field([](const CGAL::Epick::Point_3& p) { return p.x() + 2; }),
+                  np_::sizing_field),
+    CGAL::BCC_mesh_3::Sizing_field());
+  ASSERT_TRUE(bool(field));
+  EXPECT_EQ(field(CGAL::Epick::Point_3(1, 0, 0)), 3.);
   EXPECT_EQ(choose_parameter(get_parameter(CGAL::parameters::domain(Domain::BOTH), np_::domain), Domain::INSIDE),
             Domain::BOTH);
   EXPECT_FALSE(choose_parameter(get_parameter(CGAL::parameters::smoothing(false), np_::smoothing), true));

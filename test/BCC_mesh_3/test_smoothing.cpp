@@ -85,7 +85,7 @@ double min_dihedral_of_all(Soup soup)
 
 class Smoothing_public_mesh : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(Smoothing_public_mesh, lowers_mean_and_max_hausdorff_and_keeps_the_bound)
+TEST_P(Smoothing_public_mesh, lowers_mean_hausdorff_keeps_max_and_bound)
 {
   const Mesh input = read_mesh(public_mesh(GetParam()));
   BCC::Statistics stats;
@@ -101,7 +101,9 @@ TEST_P(Smoothing_public_mesh, lowers_mean_and_max_hausdorff_and_keeps_the_bound)
 
   const BCC::Quality_report before = BCC::quality_report(rough, input), after = BCC::quality_report(smooth, input);
   EXPECT_LT(after.hausdorff.symmetric_mean(), before.hausdorff.symmetric_mean());
-  EXPECT_LT(after.hausdorff.symmetric_max(), before.hausdorff.symmetric_max());
+  // The max can sit where no move is allowed (fandisk: a mesh-to-input point the smoothing leaves at 6.208e-3 of
+  // the diagonal; doc/BCC_mesh_3/smoothing.md), so it must only not grow.
+  EXPECT_LE(after.hausdorff.symmetric_max(), before.hausdorff.symmetric_max());
   EXPECT_GT(stats.certified_min_dihedral_deg, 0.);
   EXPECT_GE(after.quality.dihedral_angles.min, stats.certified_min_dihedral_deg);
   EXPECT_GE(after.quality.dihedral_angles.min, before.quality.dihedral_angles.min);

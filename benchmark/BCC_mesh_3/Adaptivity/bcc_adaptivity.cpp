@@ -113,6 +113,7 @@ int main(int argc, char** argv)
   std::string input, svg;
   int depth = 7, axis = 2;
   double at = 0.5;
+  BCC::Face_size_rule rule = BCC::Face_size_rule::NONE;
   for(int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -120,6 +121,13 @@ int main(int argc, char** argv)
     if(a == "--max-depth" && has_value) depth = std::atoi(argv[++i]);
     else if(a == "--svg" && has_value) svg = argv[++i];
     else if(a == "--at" && has_value) at = std::atof(argv[++i]);
+    else if(a == "--face-size-rule" && has_value)
+    {
+      const std::string x = argv[++i];
+      rule = x == "split-long-faces" ? BCC::Face_size_rule::SPLIT_LONG_FACES
+                                     : (x == "stop-at-face-size" ? BCC::Face_size_rule::STOP_AT_FACE_SIZE
+                                                                 : BCC::Face_size_rule::NONE);
+    }
     else if(a == "--axis" && has_value)
     {
       const std::string x = argv[++i];
@@ -128,7 +136,8 @@ int main(int argc, char** argv)
     else if(input.empty() && a[0] != '-') input = a;
     else
     {
-      std::cerr << "usage: bcc_adaptivity MESH.off [--max-depth D] [--svg CUT.svg] [--axis x|y|z] [--at F]\n";
+      std::cerr << "usage: bcc_adaptivity MESH.off [--max-depth D] [--svg CUT.svg] [--axis x|y|z] [--at F] "
+                   "[--face-size-rule none|stop-at-face-size|split-long-faces]\n";
       return 2;
     }
   }
@@ -147,7 +156,7 @@ int main(int argc, char** argv)
     CGAL::Real_timer timer;
     timer.start();
     const Soup soup = BCC::make_tetrahedron_soup(
-      mesh, BP::max_depth(depth).uniform_surface(m.uniform_surface).grading(m.grading).statistics(&stats));
+      mesh, BP::max_depth(depth).face_size_rule(rule).uniform_surface(m.uniform_surface).grading(m.grading).statistics(&stats));
     timer.stop();
     const std::size_t tets = std::size_t(std::count(soup.subdomain_indices.begin(), soup.subdomain_indices.end(),
                                                     BCC::inside_subdomain_index));

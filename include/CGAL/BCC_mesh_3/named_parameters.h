@@ -12,8 +12,11 @@
 
 // No <CGAL/license/BCC_mesh_3.h>: the package has none (style anchors, habit 1).
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/BCC_mesh_3/Tetrahedron_soup.h>
+
+#include <functional>
 
 /*
   How the options chain
@@ -63,6 +66,24 @@ enum class Inside_test
   EXACT_SIDE_OF_TRIANGLE_MESH, ///< `CGAL::Side_of_triangle_mesh`: exact, needs a closed triangle mesh
   WINDING_NUMBER               ///< generalized winding number: tolerates holes and self-intersections
 };
+
+/// \ingroup PkgBCCMesh3Ref
+/// Whether the size of the input's triangles steers the octree beside the flatness test (named parameter
+/// `face_size_rule`; paper, section 3.1: "triangle size of the input mesh and the flatness of the surface").
+enum class Face_size_rule
+{
+  NONE,              ///< the flatness test alone: creases go to `max_depth`, flat parts stay coarse
+  STOP_AT_FACE_SIZE, ///< the paper's rule: the flatness test splits a cell only while some input triangle lies
+                     ///< wholly inside it, so the surface cells stop at the input's triangle size, creases too
+  SPLIT_LONG_FACES   ///< a cell is also split while an input triangle in it is longer than the cell side:
+                     ///< every surface cell finer than the input's triangles goes to `max_depth`
+};
+
+/// \ingroup PkgBCCMesh3Ref
+/// A user sizing field (named parameter `sizing_field`): the largest octree cell side wanted at a point, in the
+/// input's units. An octree cell, near the surface or not, is split while its side exceeds the field at its
+/// centre, down to `max_depth`.
+using Sizing_field = std::function<double(const CGAL::Epick::Point_3&)>;
 
 namespace internal_np {
 
@@ -200,6 +221,18 @@ unspecified_type flatness(double value);
 /// \brief if `true`, every octree leaf that touches the surface is at `max_depth`.
 /// Type `bool`, default `false`.
 unspecified_type uniform_surface(bool value);
+
+/// \ingroup PkgBCCMesh3Ref
+/// \brief selects whether the size of the input's triangles steers the octree beside the flatness test.
+/// Type `CGAL::BCC_mesh_3::Face_size_rule`, default `CGAL::BCC_mesh_3::Face_size_rule::NONE`.
+unspecified_type face_size_rule(CGAL::BCC_mesh_3::Face_size_rule value);
+
+/// \ingroup PkgBCCMesh3Ref
+/// \brief sets a sizing field: an octree cell is split while its side exceeds the field's value at its
+/// centre, down to `max_depth`, whether it meets the surface or not.
+/// Type `CGAL::BCC_mesh_3::Sizing_field` (any callable `double(const CGAL::Epick::Point_3&)`), default none.
+/// The field must return positive finite sizes. Needs the graded lattice (`grading(true)`).
+unspecified_type sizing_field(CGAL::BCC_mesh_3::Sizing_field value);
 
 /// \ingroup PkgBCCMesh3Ref
 /// \brief if `false`, the lattice is uniform at `max_depth` everywhere (no grading away from the

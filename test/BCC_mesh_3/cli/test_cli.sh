@@ -30,7 +30,7 @@ fail() {
 # ------------------------------------------------------------------------------------------------ success
 
 report_keys=(vertices tets min_dihedral_deg max_dihedral_deg timings_s certified_min_dihedral_deg input lambda inside_test
-             max_depth min_depth flatness uniform_surface grading angle_bound_deg octree_leaves
+             max_depth min_depth flatness face_size_rule max_cell_size uniform_surface grading angle_bound_deg octree_leaves
              angle_bound_snapped_nodes max_angle_bound_snap_distance domain lattice_nodes lattice_tets cut_edges snapped_nodes steiner_points)
 
 check_report() {
@@ -105,6 +105,21 @@ rc=$?
 "${cli}" --max-depth 4 -o t2.mesh --threads 2 --quiet >stdout.txt 2>stderr.txt || fail "--threads 2: exit $?"
 cmp -s t1.mesh t2.mesh || fail "--threads 1 and --threads 2 wrote different meshes"
 grep -q '"threads": 1,' t1.json || fail "--threads 1: the report has no \"threads\": 1"
+grep -q '"face_size_rule": "none",' t1.json || fail "the report does not name the default face-size rule"
+grep -q '"max_cell_size": null,' t1.json || fail "the report has a max_cell_size without --max-cell-size"
+# --max-cell-size and --face-size-rule reach the octree: more tets, reported as given
+"${cli}" --max-depth 5 --max-cell-size 0.05 --face-size-rule split-long-faces --report sized.json --quiet \
+  >stdout.txt 2>stderr.txt || fail "--max-cell-size: exit $?"
+"${cli}" --max-depth 5 --report unsized.json --quiet >stdout.txt 2>stderr.txt || fail "--max-depth 5: exit $?"
+if command -v python3 >/dev/null 2>&1; then
+  python3 - sized.json unsized.json <<'EOF2' || fail "--max-cell-size / --face-size-rule report check failed"
+import json, sys
+sized, unsized = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+assert sized["max_cell_size"] == 0.05 and sized["face_size_rule"] == "split-long-faces", "options not reported"
+assert sized["tets"] > unsized["tets"] and sized["octree_leaves"] > unsized["octree_leaves"], "no refinement"
+assert sized["min_dihedral_deg"] > sized["certified_min_dihedral_deg"], "bound not kept"
+EOF2
+fi
 if command -v python3 >/dev/null 2>&1 && [[ -s s.json && -s n.json ]]; then
   python3 - s.json n.json s.msh n.node n.ele <<'EOF' || fail "smoothing/quality report or .msh/.node content check failed"
 import json, sys
@@ -225,6 +240,9 @@ expect_failure "negative smoothing iterations" 2 bcc_default_surface.off --smoot
 expect_failure "non-numeric smoothing iterations" 2 bcc_default_surface.off --smooth-iterations many
 expect_failure "negative thread count" 2 bcc_default_surface.off --threads -1
 expect_failure "non-numeric thread count" 2 bcc_default_surface.off --threads all
+expect_failure "unknown face-size rule" 2 bcc_default_surface.off --face-size-rule bigger
+expect_failure "zero cell size" 2 bcc_default_surface.off --max-cell-size 0
+expect_failure "non-numeric cell size" 2 bcc_default_surface.off --max-cell-size nan
 expect_failure "histogram not .svg" 2 bcc_default_surface.off --histogram out/h.png
 expect_failure "output folder missing" 1 nowhere/o.mesh --max-depth 2 -o nowhere/o.mesh
 expect_failure "report folder missing" 1 nowhere/r.json --max-depth 2 --report nowhere/r.json

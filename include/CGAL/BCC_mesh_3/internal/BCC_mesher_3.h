@@ -50,6 +50,8 @@ struct Mesher_settings
   int min_depth = 2;
   double flatness = 0.1;
   bool uniform_surface = false;
+  Face_size_rule face_size_rule = Face_size_rule::NONE;
+  Sizing_field sizing_field;    // empty: none
   bool grading = true;
   Domain domain = Domain::INSIDE;
   double angle_bound_deg = -1; // negative: the default of the lattice mode
@@ -69,6 +71,8 @@ struct Mesher_settings
     o.min_depth = min_depth;
     o.flatness = flatness;
     o.uniform_surface = uniform_surface;
+    o.face_size_rule = face_size_rule;
+    o.sizing_field = sizing_field;
     o.grading = grading;
     return o;
   }

@@ -19,11 +19,17 @@
 //     - `uniform_surface` is set,
 //     - the flatness f = max_{i,j} |n_i - n_j| of eq. (1) over the unit normals of the overlapping
 //       triangles exceeds `flatness`,
-//     - an overlapping triangle is larger than the cell (its longest edge is longer than the cell side),
+//     - the sizing field, if any, is smaller than the cell side at the cell's centre (this one also splits
+//       cells away from the surface),
+//     - `face_size_rule` (the input's triangle size, paper section 3.1) is SPLIT_LONG_FACES and an
+//       overlapping triangle's longest edge is longer than the cell side,
 //     - the cell touches the boundary of the cube: the surface then meets only finest cells there, as in
 //       the uniform lattice, so no node on the cube's boundary is ever cut, snapped or moved (the
 //       box-filling output keeps its convex hull, which the C3T3 needs),
-//   up to `max_depth`. Cells that do not touch the surface stay leaves, so the tree coarsens inwards.
+//   up to `max_depth`. With `face_size_rule` STOP_AT_FACE_SIZE (the paper's rule; not the default, see
+//   doc/BCC_mesh_3/decisions.md, "Face-size rule"), the flatness test splits a cell only while some
+//   overlapping triangle lies wholly inside it, so the surface cells stop at the input's triangle size. Cells that do not touch the surface stay
+//   leaves (unless the sizing field splits them), so the tree coarsens inwards.
 //   `grading == false` gives the full tree at `max_depth`.
 //   Why no AABB tree: the candidates of a cell are the triangles that overlap its parent, so a child
 //   is tested only against those (a bbox-bbox reject first, then the exact test
@@ -40,6 +46,7 @@
 //   size 4h could touch a leaf of size h along an edge, putting nodes at quarter points of the
 //   larger leaf's edge. Corner-only contacts need nothing: a leaf corner is always a lattice node.
 
+#include <CGAL/BCC_mesh_3/named_parameters.h>
 #include <CGAL/BCC_mesh_3/internal/build_bcc_lattice.h>
 #include <CGAL/BCC_mesh_3/internal/types.h>
 
@@ -51,7 +58,9 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -67,7 +76,8 @@ struct Octree_settings
   double flatness = 0.1;        // threshold on eq. (1)
   bool uniform_surface = false; // every leaf touching the surface at max_depth
   bool grading = true;          // false: every leaf at max_depth (uniform lattice)
-  bool split_faces_larger_than_cell = true; // the "face larger than the cell" rule of the issue
+  Face_size_rule face_size_rule = Face_size_rule::NONE;
+  Sizing_field sizing_field;    // empty: no size constraint
 };
 
 struct Octree_cell
@@ -219,6 +229,25 @@ struct Triangle_data
   double longest_edge2 = 0;
 };
 
+inline bool lies_inside(const Bbox_3& inner, const Bbox_3& outer)
+{
+  return outer.xmin() <= inner.xmin() && inner.xmax() <= outer.xmax() && outer.ymin() <= inner.ymin() &&
+         inner.ymax() <= outer.ymax() && outer.zmin() <= inner.zmin() && inner.zmax() <= outer.zmax();
+}
+
+// The size the user's field asks for at the centre of `box`; throws on a value that is not a positive number.
+inline double field_size_at_centre(const Sizing_field& field, const Bbox_3& box)
+{
+  const Epick::Point_3 centre((box.xmin() + box.xmax()) / 2, (box.ymin() + box.ymax()) / 2,
+                              (box.zmin() + box.zmax()) / 2);
+  const double h = field(centre);
+  if(!(h > 0) || !std::isfinite(h))
+    throw std::invalid_argument("sizing_field: the size at (" + std::to_string(centre.x()) + ", " +
+                                std::to_string(centre.y()) + ", " + std::to_string(centre.z()) + ") is " +
+                                std::to_string(h) + ", not a positive finite number");
+  return h;
+}
+
 // f > threshold, with f = max_{i,j} |n_i - n_j| (eq. 1) over the triangles in `ids`.
 inline bool is_not_flat(const std::vector<Triangle_data>& tris, const std::vector<std::uint32_t>& ids,
                         double threshold)
@@ -338,17 +367,24 @@ void build_octree(const TriangleRange& triangles, const Bbox_3& bbox, const Octr
   };
   const auto should_split = [&](std::size_t c) {
     const int d = octree.cells[c].depth;
+    if(d >= max_depth)
+      return false;
+    const double side = finest * double(octree.cell_size(d));
+    if(settings.sizing_field && field_size_at_centre(settings.sizing_field, octree.cell_bbox(c)) < side)
+      return true;
     const std::vector<std::uint32_t>& ids = candidates[d];
-    if(ids.empty() || d >= max_depth)
+    if(ids.empty())
       return false;
     if(d < settings.min_depth || settings.uniform_surface || touches_cube_boundary(c))
       return true;
-    if(settings.split_faces_larger_than_cell)
+    if(settings.face_size_rule == Face_size_rule::SPLIT_LONG_FACES &&
+       std::any_of(ids.begin(), ids.end(), [&](std::uint32_t id) { return tris[id].longest_edge2 > side * side; }))
+      return true;
+    if(settings.face_size_rule == Face_size_rule::STOP_AT_FACE_SIZE)
     {
-      const double side = finest * double(octree.cell_size(d));
-      for(std::uint32_t id : ids)
-        if(tris[id].longest_edge2 > side * side)
-          return true;
+      const Bbox_3 box = octree.cell_bbox(c);
+      if(std::none_of(ids.begin(), ids.end(), [&](std::uint32_t id) { return lies_inside(tris[id].bbox, box); }))
+        return false;
     }
     return is_not_flat(tris, ids, settings.flatness);
   };

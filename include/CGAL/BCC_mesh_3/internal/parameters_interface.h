@@ -17,7 +17,7 @@
 // Unlike CGAL's three-argument lines, ours carry the value type: the options are stored with that
 // type whatever the caller passes (`lambda(1)` stores the double 1.0, `statistics(nullptr)` a
 // `Statistics*`), so that the mesher's `choose_parameter(..., default)` always sees one type.
-// The value type must be a scalar (it is passed by value) and must be spelt without commas.
+// The value type is passed by value (a scalar, or `Sizing_field`) and must be spelt without commas.
 // The defaults are applied by the mesher; they are listed here for reference and documented in
 // named_parameters.h.
 
@@ -27,6 +27,8 @@ CGAL_BCC_MESH_3_add_named_parameter(max_depth_t,        max_depth,       max_dep
 CGAL_BCC_MESH_3_add_named_parameter(min_depth_t,        min_depth,       min_depth,       int)                              // 2
 CGAL_BCC_MESH_3_add_named_parameter(flatness_t,         flatness,        flatness,        double)                           // 0.1
 CGAL_BCC_MESH_3_add_named_parameter(uniform_surface_t,  uniform_surface, uniform_surface, bool)                             // false
+CGAL_BCC_MESH_3_add_named_parameter(face_size_rule_t,   face_size_rule,  face_size_rule,  ::CGAL::BCC_mesh_3::Face_size_rule) // NONE
+CGAL_BCC_MESH_3_add_named_parameter(sizing_field_t,     sizing_field,    sizing_field,    ::CGAL::BCC_mesh_3::Sizing_field) // none
 CGAL_BCC_MESH_3_add_named_parameter(grading_t,          grading,         grading,         bool)                             // true
 CGAL_BCC_MESH_3_add_named_parameter(angle_bound_t,      angle_bound,     angle_bound,     double)                           // 5.72 graded, 10 uniform
 CGAL_BCC_MESH_3_add_named_parameter(domain_t,           domain,          domain,          ::CGAL::BCC_mesh_3::Domain)       // INSIDE
