@@ -525,56 +525,66 @@ Soup transformed(const Soup& s, double scale, double shift)
   return t;
 }
 
-// The tetrahedra with sorted vertices and their label, sorted: the mesh without the order in which
-// the stencils list the vertices of a tetrahedron.
-std::vector<std::array<std::size_t, 5> > canonical_tetrahedra(const BCC::Tetrahedron_soup<Point>& m)
+// Largest |untransformed point - reference point| over the vertices, and how many of them are farther than `tol`.
+std::pair<double, std::size_t> untransformed_deviation(const BCC::Tetrahedron_soup<Point>& m,
+                                                       const BCC::Tetrahedron_soup<Point>& reference, double scale,
+                                                       double shift, double tol)
 {
-  std::vector<std::array<std::size_t, 5> > tets;
-  for(std::size_t i = 0; i < m.tetrahedra.size(); ++i)
+  double deviation = 0;
+  std::size_t far = 0;
+  for(std::size_t i = 0; i < m.points.size(); ++i)
   {
-    std::array<std::size_t, 4> t = m.tetrahedra[i];
-    std::sort(t.begin(), t.end());
-    tets.push_back({t[0], t[1], t[2], t[3], std::size_t(m.subdomain_indices[i])});
+    double d = 0;
+    for(int k = 0; k < 3; ++k)
+      d = (std::max)(d, std::abs((m.points[i][k] - shift) / scale - reference.points[i][k]));
+    deviation = (std::max)(deviation, d);
+    far += d > tol;
   }
-  std::sort(tets.begin(), tets.end());
-  return tets;
+  return {deviation, far};
 }
 
-// Same vertices up to the transform (the signs, snaps and cut points are exact decisions on the
-// doubles); the tetrahedra may differ in a few cut lattice tetrahedra, where the choice among
-// equivalent decompositions is a floating-point comparison of their angles (decompose_stencils.h).
+// The same mesh up to the transform: the signs, snaps and cut points are exact decisions on the doubles, the
+// decompositions compare angles with a tie tolerance (decompose_stencils.h, decomposition_tie_deg), so vertices and
+// tetrahedra must be the same, in the same order, and the vertices where the transform puts them up to rounding.
+// With smoothing (which moves vertices only, so the tetrahedra stay the same), a move is accepted by comparisons
+// of computed angles and distances, which the transform rounds differently, and one different decision moves the
+// vertices after it in the sweep: measured, 7-11% of the vertices end elsewhere (up to 3% of the box) and the
+// volume differs by up to 0.2%. That is asserted as measured (at least 85% of the vertices in place, volume
+// within 0.5%), a known limit (doc/BCC_mesh_3/robust_input.md).
 TEST(Robust_input, Scale_and_offset_invariance)
 {
   const Soup holes = with_faces_removed(base_mesh(), 50);
-  for(const Inside_test test : {Inside_test::AUTOMATIC, Inside_test::WINDING_NUMBER})
-    for(const Soup* base : {&base_mesh(), &holes})
-    {
-      // The boundary smoothing accepts moves by comparisons in double precision, which scaling and offsetting
-      // round differently; the exact pipeline before it is what must be invariant.
-      const Meshed reference = mesh(*base, test, 4, false);
-      const auto reference_tets = canonical_tetrahedra(reference.mesh);
-      const K::Iso_cuboid_3 box = CGAL::bounding_box(reference.mesh.points.begin(), reference.mesh.points.end());
-      for(const auto& st : {std::array<double, 2>{1e-6, 0}, {1e6, 0}, {1, 1e6}})
+  for(const bool smoothing : {false, true})
+    for(const Inside_test test : {Inside_test::AUTOMATIC, Inside_test::WINDING_NUMBER})
+      for(const Soup* base : {&base_mesh(), &holes})
       {
-        const Meshed r = mesh(transformed(*base, st[0], st[1]), test, 4, false);
-        ASSERT_EQ(r.mesh.points.size(), reference.mesh.points.size()) << st[0] << " " << st[1];
-        double deviation = 0;
-        for(std::size_t i = 0; i < r.mesh.points.size(); ++i)
-          for(int k = 0; k < 3; ++k)
-            deviation = (std::max)(deviation, std::abs((r.mesh.points[i][k] - st[1]) / st[0] -
-                                                       reference.mesh.points[i][k]));
-        EXPECT_LT(deviation, 1e-7 * (box.xmax() - box.xmin())) << st[0] << " " << st[1];
-        const auto tets = canonical_tetrahedra(r.mesh);
-        ASSERT_EQ(tets.size(), reference_tets.size()) << st[0] << " " << st[1];
-        std::vector<std::array<std::size_t, 5> > only_here;
-        std::set_difference(tets.begin(), tets.end(), reference_tets.begin(), reference_tets.end(),
-                            std::back_inserter(only_here));
-        std::cout << "[ robust   ] scale " << st[0] << ", offset " << st[1] << ": " << only_here.size() << " of "
-                  << tets.size() << " tetrahedra not in the reference mesh" << std::endl;
-        EXPECT_LE(only_here.size(), tets.size() / 1000) << st[0] << " " << st[1];
-        EXPECT_NEAR(r.volume / (st[0] * st[0] * st[0]) / reference.volume, 1., 1e-3);
+        const Meshed reference = mesh(*base, test, 4, smoothing);
+        const K::Iso_cuboid_3 box = CGAL::bounding_box(reference.mesh.points.begin(), reference.mesh.points.end());
+        const double extent = box.xmax() - box.xmin();
+        for(const auto& st : {std::array<double, 2>{1e-6, 0}, {1e6, 0}, {1, 1e6}})
+        {
+          const std::string what = std::string(smoothing ? "smoothing, " : "") + "scale " + std::to_string(st[0]) +
+                                   ", offset " + std::to_string(st[1]);
+          const Meshed r = mesh(transformed(*base, st[0], st[1]), test, 4, smoothing);
+          ASSERT_EQ(r.mesh.points.size(), reference.mesh.points.size()) << what;
+          EXPECT_EQ(r.mesh.tetrahedra, reference.mesh.tetrahedra) << what;
+          EXPECT_EQ(r.mesh.subdomain_indices, reference.mesh.subdomain_indices) << what;
+          const auto dev = untransformed_deviation(r.mesh, reference.mesh, st[0], st[1], 1e-9 * extent);
+          std::cout << "[ robust   ] " << what << ": largest vertex deviation " << dev.first / extent
+                    << " of the box, " << dev.second << " of " << r.mesh.points.size()
+                    << " vertices beyond 1e-9 of it" << std::endl;
+          if(smoothing)
+          {
+            EXPECT_LE(dev.second, r.mesh.points.size() * 15 / 100) << what;
+            EXPECT_NEAR(r.volume / (st[0] * st[0] * st[0]) / reference.volume, 1., 5e-3) << what;
+          }
+          else
+          {
+            EXPECT_EQ(dev.second, 0u) << what;
+            EXPECT_NEAR(r.volume / (st[0] * st[0] * st[0]) / reference.volume, 1., 1e-9) << what;
+          }
+        }
       }
-    }
 }
 
 } // namespace

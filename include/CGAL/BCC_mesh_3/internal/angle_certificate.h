@@ -460,7 +460,11 @@ inline void set_steiner_point(const std::vector<int>& edges, std::array<DVec, 11
 }
 
 // Lower bounds of the inside angle and of the both-sides angle of whatever choose_decomposition
-// can pick when the parameters range over the box.
+// can pick when the parameters range over the box. choose_decomposition compares computed angles with a tie
+// tolerance tau (decomposition_tie_deg): the cone it keeps is within tau of the best computed one, the option it
+// keeps within tau of the best computed score (so within 2 tau of the best exact one), and a Steiner option must
+// beat the free one by tau. Every bound below is lowered, and every "can be chosen" test widened, by 4 tau, which
+// covers these 2 tau and the rounding of the computed angles (about 1e-13 degrees).
 inline Angles stencil_lower_bounds(const stencil::Stencil& st, const Box_points& bp)
 {
   struct Option_bounds { Bounds in, score; bool steiner; };
@@ -476,19 +480,24 @@ inline Angles stencil_lower_bounds(const stencil::Stencil& st, const Box_points&
   }
   // The best Steiner-free score lies in [free_lo, free_hi]. The chosen option scores at least
   // that, and at least min(threshold, best of all) (see choose_decomposition).
-  const double both = (std::max)(free_lo, (std::min)(steiner_threshold_deg, (std::max)(free_lo, steiner_lo)));
+  const double slack = 4 * decomposition_tie_deg;
+  const double both =
+    (std::max)(free_lo, (std::min)(steiner_threshold_deg, (std::max)(free_lo, steiner_lo))) - slack;
   // Inside: worst inside angle among the options that can be chosen somewhere in the box.
   const bool has_steiner = steiner_hi >= 0;
-  const bool steiner_certain = has_steiner && free_hi < steiner_threshold_deg && steiner_lo > free_hi;
-  const bool steiner_possible = has_steiner && free_lo < steiner_threshold_deg && steiner_hi > free_lo;
+  const bool steiner_certain =
+    has_steiner && free_hi + slack < steiner_threshold_deg && steiner_lo - slack > free_hi + slack;
+  const bool steiner_possible =
+    has_steiner && free_lo - slack < steiner_threshold_deg && steiner_hi + slack > free_lo;
   double inside = 180;
   for(const Option_bounds& o : ob)
   {
-    const bool possible = o.steiner ? steiner_possible : (!steiner_certain && o.score.hi >= free_lo);
+    const bool possible = o.steiner ? steiner_possible : (!steiner_certain && o.score.hi + slack >= free_lo);
     if(possible)
-      inside = (std::min)(inside, o.in.lo);
+      inside = (std::min)(inside, o.in.lo - slack);
   }
-  return {inside, both};
+  // Angles are not negative: the slack must not turn an unproved 0 into a negative figure.
+  return {(std::max)(0., inside), (std::max)(0., both)};
 }
 
 struct Box { std::array<double, 6> lo, hi; };

@@ -35,6 +35,16 @@ namespace internal {
 // or above this minimum dihedral angle and the Steiner fan does better.
 constexpr double steiner_threshold_deg = 10.;
 
+// Angles (degrees) that differ by at most this are ties, won by the earlier candidate of the stencil table. The
+// candidates of a tetrahedron are often congruent (mirror-image cones), so their computed angles differ only by
+// rounding, and rounding changes with the input's scale and offset: without a tolerance, scaling the input by
+// 1e-6 changed the decomposition of 1 or 2 of 16,543 tetrahedra. Rounding moves these angles by about 1e-13
+// degrees; the certificate lowers its bounds by 4 times this (angle_certificate.h, stencil_lower_bounds).
+constexpr double decomposition_tie_deg = 1e-9;
+
+// Whether candidate angle `a` beats the best so far, `best`.
+inline bool beats(double a, double best) { return a > best + decomposition_tie_deg; }
+
 // The quad of a lattice face joins the base corner whose cut point lies nearer to the lone corner
 // with the other cut point (paper Fig. 7). `first_vs_second` compares the positions of the cut points
 // on edges (lone, base[0]) and (lone, base[1]), measured from the lone corner; a tie goes to the base
@@ -71,7 +81,7 @@ inline const stencil::Cone* best_cone(const std::vector<stencil::Cone>& cones,
   for(const stencil::Cone& c : cones)
   {
     const double a = cone_min_angle(c, pos);
-    if(a > angle)
+    if(beats(a, angle))
     {
       angle = a;
       best = &c;
@@ -106,7 +116,7 @@ inline Chosen_decomposition choose_decomposition(const stencil::Stencil& st, std
       steiner = d;
       steiner_score = score;
     }
-    else if(score > best_free_score)
+    else if(beats(score, best_free_score))
     {
       best_free = d;
       best_free_score = score;
@@ -114,7 +124,7 @@ inline Chosen_decomposition choose_decomposition(const stencil::Stencil& st, std
   }
   // Every cut pattern has an admissible cone on each side: a 1+3 prism's face diagonals follow a total
   // order and are never cyclic, and the Steiner fan's centre is admissible for both sides of a 2+2.
-  if(best_free_score < steiner_threshold_deg && steiner_score > best_free_score)
+  if(best_free_score < steiner_threshold_deg && beats(steiner_score, best_free_score))
     return steiner;
   CGAL_assertion(best_free.inside != nullptr && best_free.outside != nullptr);
   return best_free;
