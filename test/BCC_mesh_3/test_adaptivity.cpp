@@ -77,6 +77,9 @@ struct Curved_case
   double max_ratio; // measured at depth 6 (default face-size rule NONE): fandisk 0.59, elephant 0.95
 };
 
+// what ctest and gtest print for a case
+void PrintTo(const Curved_case& c, std::ostream* os) { *os << c.mesh; }
+
 class Curved_mesh : public ::testing::TestWithParam<Curved_case> {};
 
 TEST_P(Curved_mesh, boundary_edges_are_shorter_where_the_input_is_curved)

@@ -548,9 +548,9 @@ std::pair<double, std::size_t> untransformed_deviation(const BCC::Tetrahedron_so
 // tetrahedra must be the same, in the same order, and the vertices where the transform puts them up to rounding.
 // With smoothing (which moves vertices only, so the tetrahedra stay the same), a move is accepted by comparisons
 // of computed angles and distances, which the transform rounds differently, and one different decision moves the
-// vertices after it in the sweep: measured, 7-11% of the vertices end elsewhere (up to 3% of the box) and the
-// volume differs by up to 0.2%. That is asserted as measured (at least 85% of the vertices in place, volume
-// within 0.5%), a known limit (doc/BCC_mesh_3/robust_input.md).
+// vertices after it in the sweep. Measured: 2-3.4% of the vertices end elsewhere under scaling, 10% under the
+// offset (which rounds the input itself), up to 0.9% of the box. That is asserted as measured (at least 85% of the
+// vertices in place, volume within 0.5%), a known limit (README, "Any surface in").
 TEST(Robust_input, Scale_and_offset_invariance)
 {
   const Soup holes = with_faces_removed(base_mesh(), 50);

@@ -74,6 +74,10 @@ constexpr double distance_slack = 0.5;
 // it then lies nearer the input than that feature lay from the mesh.
 constexpr double pull_slack = 0.9;
 
+// Relative difference of distances below which two mesh triangles are equally near an input vertex, or two pulls
+// equally long (rounding, which the input's scale and offset change, is about 1e-16).
+constexpr double pull_tie = 1e-9;
+
 template <class Kernel>
 using Triangle_tree = AABB_tree<AABB_traits<Kernel, AABB_triangle_primitive<Kernel, typename std::vector<typename Kernel::Triangle_3>::const_iterator> > >;
 
@@ -279,7 +283,9 @@ class Boundary_smoother
   // The pull of the features the mesh misses: for each input vertex q farther than `min_distance` from the
   // mesh surface, with c its nearest surface point, the corners of the triangle holding c are pulled by
   // q - c (the translation that would bring c onto q). A corner pulled by several keeps the longest pull;
-  // `has_pull` tells which corners have one.
+  // `has_pull` tells which corners have one. When c lies on an edge or a vertex, several triangles hold it and
+  // the tree returns one of them by rounding: the pulled triangle is the one of smallest index among those as
+  // near to q (relative tie `pull_tie`), so that the choice does not depend on the input's scale or offset.
   std::vector<Coord3> pulls(const std::vector<Coord3>& input_vertices, const double min_distance,
                             std::vector<char>& has_pull) const
   {
@@ -307,14 +313,28 @@ class Boundary_smoother
       for(std::size_t i = first; i < last; ++i)
         hits[i] = tree.closest_point_and_primitive(Point(input_vertices[i][0], input_vertices[i][1], input_vertices[i][2]));
     }, 256);
+    std::vector<std::size_t> index_of(m_triangles.size(), triangles.size()); // inverse of triangle_of
+    for(std::size_t k = 0; k < triangles.size(); ++k)
+      index_of[triangle_of[k]] = k;
+    const auto nearest_triangle = [&](const Point& q, const std::size_t hit) {
+      const double d2 = CGAL::to_double(CGAL::squared_distance(q, triangles[hit]));
+      std::size_t best = triangle_of[hit];
+      for(const std::size_t corner : m_triangles[triangle_of[hit]])
+        for(const std::size_t* f = m_vertex_triangles.begin(corner); f != m_vertex_triangles.end(corner); ++f)
+          if(*f < best && index_of[*f] < triangles.size() &&
+             CGAL::to_double(CGAL::squared_distance(q, triangles[index_of[*f]])) <= d2 * (1 + pull_tie))
+            best = *f;
+      return best;
+    };
     for(std::size_t i = 0; i < input_vertices.size(); ++i)
     {
       const Coord3 pull = sub3(input_vertices[i], to_coord3(hits[i].first));
       const double d = norm3(pull);
       if(!(d > min_distance))
         continue;
-      for(std::size_t v : m_triangles[triangle_of[std::size_t(hits[i].second - triangles.begin())]])
-        if(d > longest[v])
+      const Point q(input_vertices[i][0], input_vertices[i][1], input_vertices[i][2]);
+      for(std::size_t v : m_triangles[nearest_triangle(q, std::size_t(hits[i].second - triangles.begin()))])
+        if(d > longest[v] * (1 + pull_tie))
         {
           longest[v] = d;
           result[v] = pull;
