@@ -593,6 +593,12 @@ std::vector<Triangle> octahedron()
   return tris;
 }
 
+// The octree of the octahedron (whose bbox is [-1, 1]^3) with settings `s`.
+void build_octahedron_octree(const I::Octree_settings& s, I::Bcc_octree& t)
+{
+  I::build_octree(octahedron(), CGAL::Bbox_3(-1, -1, -1, 1, 1, 1), s, t);
+}
+
 std::int32_t leaf_at(const I::Bcc_octree& t, const std::array<double, 3>& p)
 {
   const double per_unit = double(t.finest_per_side()) / t.cube_side;
@@ -620,8 +626,6 @@ void expect_refines(const I::Bcc_octree& fine, const I::Bcc_octree& coarse, cons
 // flatness test, SPLIT_LONG_FACES only adds a reason to split.
 TEST(GradedLattice, FaceSizeRules)
 {
-  const std::vector<Triangle> tris = octahedron();
-  const CGAL::Bbox_3 bbox(-1, -1, -1, 1, 1, 1);
   const std::array<double, 3> crease_midpoint = {0.5, 0.5, 0.}, face_centre = {1. / 3, 1. / 3, 1. / 3};
   using Rule = CGAL::BCC_mesh_3::Face_size_rule;
   I::Octree_settings s;
@@ -629,11 +633,11 @@ TEST(GradedLattice, FaceSizeRules)
   s.flatness = 0.1;
   I::Bcc_octree holds, none, longer;
   s.face_size_rule = Rule::STOP_AT_FACE_SIZE;
-  I::build_octree(tris, bbox, s, holds);
+  build_octahedron_octree(s, holds);
   s.face_size_rule = Rule::NONE;
-  I::build_octree(tris, bbox, s, none);
+  build_octahedron_octree(s, none);
   s.face_size_rule = Rule::SPLIT_LONG_FACES;
-  I::build_octree(tris, bbox, s, longer);
+  build_octahedron_octree(s, longer);
   for(const I::Bcc_octree* t : {&holds, &none, &longer})
     expect_balanced(*t);
 
@@ -652,15 +656,13 @@ TEST(GradedLattice, FaceSizeRules)
 // Every leaf is no larger than the sizing field at its centre (or at max_depth), away from the surface too.
 TEST(GradedLattice, SizingFieldBoundsEveryLeaf)
 {
-  const std::vector<Triangle> tris = octahedron();
-  const CGAL::Bbox_3 bbox(-1, -1, -1, 1, 1, 1);
   I::Octree_settings s;
   s.max_depth = 6;
   I::Bcc_octree plain, sized;
-  I::build_octree(tris, bbox, s, plain);
+  build_octahedron_octree(s, plain);
   // fine in the half x < 0, coarse (no constraint at this depth) elsewhere
   s.sizing_field = [](const CGAL::Epick::Point_3& p) { return p.x() < 0 ? 0.1 : 10.; };
-  I::build_octree(tris, bbox, s, sized);
+  build_octahedron_octree(s, sized);
   expect_balanced(sized);
   expect_refines(sized, plain, "the sizing field only splits");
   std::size_t fine_interior_leaves = 0;
@@ -680,15 +682,13 @@ TEST(GradedLattice, SizingFieldBoundsEveryLeaf)
 
 TEST(GradedLattice, SizingFieldMustBePositiveAndFinite)
 {
-  const std::vector<Triangle> tris = octahedron();
-  const CGAL::Bbox_3 bbox(-1, -1, -1, 1, 1, 1);
   I::Octree_settings s;
   s.max_depth = 4;
   I::Bcc_octree t;
   for(double bad : {0., -1., std::nan(""), HUGE_VAL})
   {
     s.sizing_field = [bad](const CGAL::Epick::Point_3&) { return bad; };
-    EXPECT_THROW(I::build_octree(tris, bbox, s, t), std::invalid_argument) << bad;
+    EXPECT_THROW(build_octahedron_octree(s, t), std::invalid_argument) << bad;
   }
 }
 

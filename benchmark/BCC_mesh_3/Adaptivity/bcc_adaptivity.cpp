@@ -30,6 +30,7 @@
 #include <iomanip>
 #include <iostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -108,6 +109,21 @@ bool write_cut_view(const std::string& file, const Soup& soup, int axis, double 
 
 } // namespace
 
+// The CLI's names (bcc_mesh_3 --face-size-rule); false for any other.
+bool parse_face_size_rule(const std::string& name, BCC::Face_size_rule& rule)
+{
+  using Rule = BCC::Face_size_rule;
+  const std::pair<const char*, Rule> names[] = {
+    {"none", Rule::NONE}, {"stop-at-face-size", Rule::STOP_AT_FACE_SIZE}, {"split-long-faces", Rule::SPLIT_LONG_FACES}};
+  for(const auto& n : names)
+    if(name == n.first)
+    {
+      rule = n.second;
+      return true;
+    }
+  return false;
+}
+
 int main(int argc, char** argv)
 {
   std::string input, svg;
@@ -121,13 +137,7 @@ int main(int argc, char** argv)
     if(a == "--max-depth" && has_value) depth = std::atoi(argv[++i]);
     else if(a == "--svg" && has_value) svg = argv[++i];
     else if(a == "--at" && has_value) at = std::atof(argv[++i]);
-    else if(a == "--face-size-rule" && has_value)
-    {
-      const std::string x = argv[++i];
-      rule = x == "split-long-faces" ? BCC::Face_size_rule::SPLIT_LONG_FACES
-                                     : (x == "stop-at-face-size" ? BCC::Face_size_rule::STOP_AT_FACE_SIZE
-                                                                 : BCC::Face_size_rule::NONE);
-    }
+    else if(a == "--face-size-rule" && has_value && parse_face_size_rule(argv[i + 1], rule)) ++i;
     else if(a == "--axis" && has_value)
     {
       const std::string x = argv[++i];
@@ -156,7 +166,8 @@ int main(int argc, char** argv)
     CGAL::Real_timer timer;
     timer.start();
     const Soup soup = BCC::make_tetrahedron_soup(
-      mesh, BP::max_depth(depth).face_size_rule(rule).uniform_surface(m.uniform_surface).grading(m.grading).statistics(&stats));
+      mesh, BP::max_depth(depth).face_size_rule(rule).uniform_surface(m.uniform_surface).grading(m.grading)
+              .statistics(&stats));
     timer.stop();
     const std::size_t tets = std::size_t(std::count(soup.subdomain_indices.begin(), soup.subdomain_indices.end(),
                                                     BCC::inside_subdomain_index));

@@ -28,8 +28,9 @@
 //       box-filling output keeps its convex hull, which the C3T3 needs),
 //   up to `max_depth`. With `face_size_rule` STOP_AT_FACE_SIZE (the paper's rule; not the default, see
 //   doc/BCC_mesh_3/decisions.md, "Face-size rule"), the flatness test splits a cell only while some
-//   overlapping triangle lies wholly inside it, so the surface cells stop at the input's triangle size. Cells that do not touch the surface stay
-//   leaves (unless the sizing field splits them), so the tree coarsens inwards.
+//   overlapping triangle lies wholly inside it, so the surface cells stop at the input's triangle size.
+//   Cells that do not touch the surface stay leaves (unless the sizing field splits them), so the tree
+//   coarsens inwards.
 //   `grading == false` gives the full tree at `max_depth`.
 //   Why no AABB tree: the candidates of a cell are the triangles that overlap its parent, so a child
 //   is tested only against those (a bbox-bbox reject first, then the exact test
