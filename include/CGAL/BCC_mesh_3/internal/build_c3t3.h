@@ -22,6 +22,7 @@
 // uninitialised, and the time-stamp assertions inside is_valid() then fail.
 
 #include <CGAL/BCC_mesh_3/Tetrahedron_soup.h>
+#include <CGAL/BCC_mesh_3/internal/parallel.h>
 
 #include <CGAL/assertions.h>
 #include <CGAL/number_utils.h>
@@ -65,6 +66,9 @@ enum class Face_matching_error
 // For every face 4t+k, `opposite[4t+k]` is the id of the same triangle in the other tetrahedron that
 // has it, or `no_face` if only one tetrahedron has it. `used[v]` tells whether point v is a vertex of
 // some tetrahedron. On error, `bad_tet` gets a tetrahedron involved in the problem.
+// With `filed`, only the faces with a vertex v with filed[v] are matched (and checked), the others keep
+// `no_face`, and the incidence lists only such vertices: the boundary smoothing needs the faces around the
+// vertices between two subdomains, a small part of the soup.
 class Face_matching
 {
 public:
@@ -76,8 +80,9 @@ public:
 
   Face_matching_error run(const std::size_t number_of_points,
                           const std::vector<std::array<std::size_t, 4> >& tets,
-                          std::size_t& bad_tet)
+                          std::size_t& bad_tet, const std::vector<char>* filed = nullptr)
   {
+    const auto is_filed = [filed](const std::size_t v) { return !filed || (*filed)[v]; };
     bad_tet = 0;
     const std::size_t m = tets.size();
     if(m >= (std::size_t(1) << 30) || number_of_points >= std::size_t(no_face))
@@ -101,93 +106,118 @@ public:
             bad_tet = t;
             return Face_matching_error::DEGENERATE_TETRAHEDRON;
           }
-        ++incident_offsets[T[j] + 1];
+        if(is_filed(T[j]))
+          ++incident_offsets[T[j] + 1];
       }
     }
     for(std::size_t v = 0; v < number_of_points; ++v)
       incident_offsets[v + 1] += incident_offsets[v];
-    incident_tets.resize(4 * m);
+    incident_tets.resize(incident_offsets[number_of_points]);
     {
       std::vector<std::uint32_t> fill(incident_offsets.begin(), incident_offsets.end() - 1);
       for(std::size_t t = 0; t < m; ++t)
         for(int j = 0; j < 4; ++j)
-          incident_tets[fill[tets[t][j]]++] = std::uint32_t(t);
+          if(is_filed(tets[t][j]))
+            incident_tets[fill[tets[t][j]]++] = std::uint32_t(t);
     }
 
-    // each face is filed under its smallest vertex v; the faces filed under v are paired by sorting
-    struct Entry
-    {
-      std::uint32_t a, b; // the two other vertices, a < b
-      Face_id f;
-      bool operator<(const Entry& o) const { return a < o.a || (a == o.a && (b < o.b || (b == o.b && f < o.f))); }
-    };
-    std::vector<Entry> local;
+    // Each face is filed under its smallest filed vertex. The vertices go in chunks, in parallel; a chunk
+    // stops at its first error, and the first chunk's is reported, as a loop in vertex order would.
     opposite.assign(4 * m, no_face);
-    for(std::size_t v = 0; v < number_of_points; ++v)
+    const std::size_t chunks = (number_of_points + parallel_grain - 1) / parallel_grain;
+    std::vector<std::pair<Face_matching_error, std::size_t> > errors(chunks, {Face_matching_error::NONE, 0});
+    parallel_for_blocks(chunks, [&](std::size_t first, std::size_t last) {
+      std::vector<Entry> local;
+      for(std::size_t c = first; c < last; ++c)
+        for(std::size_t v = c * parallel_grain;
+            v < (std::min)(number_of_points, (c + 1) * parallel_grain) && errors[c].first == Face_matching_error::NONE; ++v)
+          errors[c].first = pair_faces_filed_under(v, tets, is_filed, local, errors[c].second);
+    }, 1);
+    for(const auto& e : errors)
+      if(e.first != Face_matching_error::NONE)
+      {
+        bad_tet = e.second;
+        return e.first;
+      }
+    return Face_matching_error::NONE;
+  }
+
+private:
+  struct Entry
+  {
+    std::uint32_t a, b; // the two other vertices, a < b
+    Face_id f;
+    bool operator<(const Entry& o) const { return a < o.a || (a == o.a && (b < o.b || (b == o.b && f < o.f))); }
+  };
+
+  // Pairs the faces filed under v by sorting them (`local`: scratch space).
+  template <class Is_filed>
+  Face_matching_error pair_faces_filed_under(const std::size_t v, const std::vector<std::array<std::size_t, 4> >& tets,
+                                             const Is_filed& is_filed, std::vector<Entry>& local, std::size_t& bad_tet)
+  {
+    local.clear();
+    for(std::uint32_t q = incident_offsets[v]; q < incident_offsets[v + 1]; ++q)
     {
-      local.clear();
-      for(std::uint32_t q = incident_offsets[v]; q < incident_offsets[v + 1]; ++q)
+      const std::uint32_t t = incident_tets[q];
+      const std::array<std::size_t, 4>& T = tets[t];
+      for(int k = 0; k < 4; ++k)
       {
-        const std::uint32_t t = incident_tets[q];
-        const std::array<std::size_t, 4>& T = tets[t];
-        for(int k = 0; k < 4; ++k)
-        {
-          if(T[k] == v)
-            continue;
-          std::size_t o[2];
-          int n = 0;
-          for(int j = 0; j < 4; ++j)
-            if(j != k && T[j] != v)
-              o[n++] = T[j];
-          if(o[0] < v || o[1] < v)
-            continue;
-          if(o[1] < o[0])
-            std::swap(o[0], o[1]);
-          local.push_back(Entry{std::uint32_t(o[0]), std::uint32_t(o[1]), Face_id(4 * t + k)});
-        }
+        if(T[k] == v)
+          continue;
+        std::size_t o[2];
+        int n = 0;
+        for(int j = 0; j < 4; ++j)
+          if(j != k && T[j] != v)
+            o[n++] = T[j];
+        if((o[0] < v && is_filed(o[0])) || (o[1] < v && is_filed(o[1])))
+          continue;
+        if(o[1] < o[0])
+          std::swap(o[0], o[1]);
+        local.push_back(Entry{std::uint32_t(o[0]), std::uint32_t(o[1]), Face_id(4 * t + k)});
       }
-      std::sort(local.begin(), local.end());
-      for(std::size_t i = 0; i < local.size();)
-      {
-        std::size_t j = i + 1;
-        while(j < local.size() && local[j].a == local[i].a && local[j].b == local[i].b)
-          ++j;
-        // same vertex set <=> a common face and the same opposite vertex
-        for(std::size_t x = i; x < j; ++x)
-          for(std::size_t y = x + 1; y < j; ++y)
-            if(opposite_vertex(tets, local[x].f) == opposite_vertex(tets, local[y].f))
-            {
-              bad_tet = local[y].f / 4;
-              return Face_matching_error::DUPLICATE_TETRAHEDRON;
-            }
-        if(j - i > 2)
-        {
-          bad_tet = local[i].f / 4;
-          return Face_matching_error::NON_MANIFOLD_FACE;
-        }
-        if(j - i == 2)
-        {
-          const Face_id f = local[i].f, g = local[i + 1].f;
-          if(face_parity(tets, f, v) == face_parity(tets, g, v))
+    }
+    std::sort(local.begin(), local.end());
+    for(std::size_t i = 0; i < local.size();)
+    {
+      std::size_t j = i + 1;
+      while(j < local.size() && local[j].a == local[i].a && local[j].b == local[i].b)
+        ++j;
+      // same vertex set <=> a common face and the same opposite vertex
+      for(std::size_t x = i; x < j; ++x)
+        for(std::size_t y = x + 1; y < j; ++y)
+          if(opposite_vertex(tets, local[x].f) == opposite_vertex(tets, local[y].f))
           {
-            bad_tet = g / 4;
-            return Face_matching_error::SAME_SIDE_FACE;
+            bad_tet = local[y].f / 4;
+            return Face_matching_error::DUPLICATE_TETRAHEDRON;
           }
-          opposite[f] = g;
-          opposite[g] = f;
-        }
-        i = j;
+      if(j - i > 2)
+      {
+        bad_tet = local[i].f / 4;
+        return Face_matching_error::NON_MANIFOLD_FACE;
       }
+      if(j - i == 2)
+      {
+        const Face_id f = local[i].f, g = local[i + 1].f;
+        if(face_parity(tets, f, v) == face_parity(tets, g, v))
+        {
+          bad_tet = g / 4;
+          return Face_matching_error::SAME_SIDE_FACE;
+        }
+        opposite[f] = g;
+        opposite[g] = f;
+      }
+      i = j;
     }
     return Face_matching_error::NONE;
   }
 
+public:
   static std::size_t opposite_vertex(const std::vector<std::array<std::size_t, 4> >& tets, Face_id f)
   {
     return tets[f / 4][f % 4];
   }
 
-  // Orientation of the outward triple of face f, seen as (v, p, q) with v its smallest vertex:
+  // Orientation of the outward triple of face f, seen as (v, p, q) with v one of its vertices:
   // true iff p > q. Two tetrahedra on opposite sides of a triangle see it with opposite parities.
   static bool face_parity(const std::vector<std::array<std::size_t, 4> >& tets, Face_id f, std::size_t v)
   {
