@@ -22,6 +22,7 @@ struct Adjacency
 {
   std::vector<std::size_t> offsets, items;
 
+  Adjacency() = default;
   // `pairs` (key, item) with key < number_of_keys
   Adjacency(const std::size_t number_of_keys, const std::vector<std::array<std::size_t, 2> >& pairs)
     : offsets(number_of_keys + 1, 0), items(pairs.size())

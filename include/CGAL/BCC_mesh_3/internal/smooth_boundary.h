@@ -117,6 +117,11 @@ public:
   const std::vector<Coord3>& vertices() const { return m_vertices; }
   Coord3 closest_point(const Coord3& p) const { return to_coord3(m_tree.closest_point(to_point(p))); }
   // `hint`: a point of the input near `p`, which speeds the search up
+  Coord3 closest_point(const Coord3& p, const Coord3& hint) const
+  {
+    return to_coord3(m_tree.closest_point(to_point(p), to_point(hint)));
+  }
+  // `hint`: a point of the input near `p`, which speeds the search up
   double distance(const Coord3& p, const Coord3& hint) const
   {
     return std::sqrt(CGAL::to_double(m_tree.squared_distance(to_point(p), to_point(hint))));
@@ -139,6 +144,8 @@ class Boundary_smoother
   Adjacency m_vertex_triangles, m_vertex_tets, m_triangle_neighbours;
   double m_mean_edge_length;
   std::vector<std::vector<std::size_t> > m_levels; // m_vertices by level of the sweep (sweep_levels)
+  std::vector<Coord3> m_nearest;          // the input's closest point to each vertex at the last iteration
+  std::vector<std::size_t> m_pull_hints;  // the boundary triangle nearest to each input vertex at the last pulls()
 
   // The triangles oriented out of the input's interior,
   // each starting at its smallest vertex, in the order of their sorted vertex triples: the same list whichever
@@ -193,23 +200,37 @@ class Boundary_smoother
     return Adjacency(soup.points.size(), pairs);
   }
 
-  // the triangles sharing at least a vertex with each triangle (itself included), each once
+  // the triangles sharing at least a vertex with each triangle (itself included), each once, increasing
   static Adjacency triangle_neighbours(const std::vector<std::array<std::size_t, 3> >& triangles,
                                        const Adjacency& vertex_triangles)
   {
-    std::vector<std::array<std::size_t, 2> > pairs;
-    std::vector<std::size_t> ring;
+    std::vector<std::size_t> seen(triangles.size(), triangles.size()); // the last triangle whose ring had it
+    const auto ring = [&](const std::size_t t, std::vector<std::size_t>& out) {
+      for(const std::size_t v : triangles[t])
+        for(const std::size_t* g = vertex_triangles.begin(v); g != vertex_triangles.end(v); ++g)
+          if(seen[*g] != t)
+          {
+            seen[*g] = t;
+            out.push_back(*g);
+          }
+    };
+    Adjacency result;
+    result.offsets.assign(triangles.size() + 1, 0);
+    std::vector<std::size_t> scratch;
     for(std::size_t t = 0; t < triangles.size(); ++t)
     {
-      ring.clear();
-      for(std::size_t v : triangles[t])
-        ring.insert(ring.end(), vertex_triangles.begin(v), vertex_triangles.end(v));
-      std::sort(ring.begin(), ring.end());
-      ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
-      for(std::size_t g : ring)
-        pairs.push_back({t, g});
+      scratch.clear();
+      ring(t, scratch);
+      result.offsets[t + 1] = result.offsets[t] + scratch.size();
     }
-    return Adjacency(triangles.size(), pairs);
+    result.items.reserve(result.offsets.back());
+    std::fill(seen.begin(), seen.end(), triangles.size());
+    for(std::size_t t = 0; t < triangles.size(); ++t)
+    {
+      ring(t, result.items);
+      std::sort(result.items.begin() + std::ptrdiff_t(result.offsets[t]), result.items.end());
+    }
+    return result;
   }
 
   Coord3 position(const std::size_t v) const { return to_coord3(m_soup.points[v]); }
@@ -286,17 +307,21 @@ class Boundary_smoother
   // `has_pull` tells which corners have one. When c lies on an edge or a vertex, several triangles hold it and
   // the tree returns one of them by rounding: the pulled triangle is the one of smallest index among those as
   // near to q (relative tie `pull_tie`), so that the choice does not depend on the input's scale or offset.
+  // Only the input vertices farther than `min_distance` from the triangle that was nearest at the last call
+  // (m_pull_hints) are queried: the others are near enough already, and most are.
   std::vector<Coord3> pulls(const std::vector<Coord3>& input_vertices, const double min_distance,
-                            std::vector<char>& has_pull) const
+                            std::vector<char>& has_pull)
   {
     std::vector<Triangle> triangles;
     std::vector<std::size_t> triangle_of; // boundary triangle of each non-degenerate Triangle
+    std::vector<std::size_t> index_of(m_triangles.size(), std::size_t(-1)); // inverse of triangle_of
     for(std::size_t f = 0; f < m_triangles.size(); ++f)
     {
       const auto& t = m_triangles[f];
       const Triangle tr(m_soup.points[t[0]], m_soup.points[t[1]], m_soup.points[t[2]]);
       if(!tr.is_degenerate())
       {
+        index_of[f] = triangles.size();
         triangles.push_back(tr);
         triangle_of.push_back(f);
       }
@@ -306,34 +331,59 @@ class Boundary_smoother
     has_pull.assign(m_soup.points.size(), 0);
     if(triangles.empty())
       return result;
+    const auto input_point = [&](const std::size_t i) {
+      return Point(input_vertices[i][0], input_vertices[i][1], input_vertices[i][2]);
+    };
+    const auto hint_of = [&](const std::size_t i) {
+      return i < m_pull_hints.size() && m_pull_hints[i] < m_triangles.size() ? index_of[m_pull_hints[i]]
+                                                                           : std::size_t(-1);
+    };
+    const std::vector<std::size_t> far = parallel_gather<std::size_t>(
+      input_vertices.size(), [&](std::size_t first, std::size_t last, std::vector<std::size_t>& out) {
+        for(std::size_t i = first; i < last; ++i)
+        {
+          const std::size_t h = hint_of(i);
+          if(h == std::size_t(-1) ||
+             std::sqrt(CGAL::to_double(CGAL::squared_distance(input_point(i), triangles[h]))) > min_distance)
+            out.push_back(i);
+        }
+      });
+    if(far.empty())
+      return result;
     Triangle_tree<Kernel> tree(triangles.begin(), triangles.end());
-    tree.accelerate_distance_queries();
-    std::vector<typename Triangle_tree<Kernel>::Point_and_primitive_id> hits(input_vertices.size());
-    parallel_for_blocks(input_vertices.size(), [&](std::size_t first, std::size_t last) {
-      for(std::size_t i = first; i < last; ++i)
-        hits[i] = tree.closest_point_and_primitive(Point(input_vertices[i][0], input_vertices[i][1], input_vertices[i][2]));
+    if(std::any_of(far.begin(), far.end(), [&](const std::size_t i) { return hint_of(i) == std::size_t(-1); }))
+      tree.accelerate_distance_queries();
+    std::vector<typename Triangle_tree<Kernel>::Point_and_primitive_id> hits(far.size());
+    parallel_for_blocks(far.size(), [&](std::size_t first, std::size_t last) {
+      for(std::size_t k = first; k < last; ++k)
+      {
+        const std::size_t h = hint_of(far[k]);
+        hits[k] = (h == std::size_t(-1))
+                    ? tree.closest_point_and_primitive(input_point(far[k]))
+                    : tree.closest_point_and_primitive(input_point(far[k]),
+                                                       {triangles[h].vertex(0), triangles.cbegin() + std::ptrdiff_t(h)});
+      }
     }, 256);
-    std::vector<std::size_t> index_of(m_triangles.size(), triangles.size()); // inverse of triangle_of
-    for(std::size_t k = 0; k < triangles.size(); ++k)
-      index_of[triangle_of[k]] = k;
+    m_pull_hints.resize(input_vertices.size(), m_triangles.size());
     const auto nearest_triangle = [&](const Point& q, const std::size_t hit) {
       const double d2 = CGAL::to_double(CGAL::squared_distance(q, triangles[hit]));
       std::size_t best = triangle_of[hit];
       for(const std::size_t corner : m_triangles[triangle_of[hit]])
         for(const std::size_t* f = m_vertex_triangles.begin(corner); f != m_vertex_triangles.end(corner); ++f)
-          if(*f < best && index_of[*f] < triangles.size() &&
+          if(*f < best && index_of[*f] != std::size_t(-1) &&
              CGAL::to_double(CGAL::squared_distance(q, triangles[index_of[*f]])) <= d2 * (1 + pull_tie))
             best = *f;
       return best;
     };
-    for(std::size_t i = 0; i < input_vertices.size(); ++i)
+    for(std::size_t k = 0; k < far.size(); ++k)
     {
-      const Coord3 pull = sub3(input_vertices[i], to_coord3(hits[i].first));
+      const std::size_t hit = std::size_t(hits[k].second - triangles.cbegin());
+      m_pull_hints[far[k]] = triangle_of[hit];
+      const Coord3 pull = sub3(input_vertices[far[k]], to_coord3(hits[k].first));
       const double d = norm3(pull);
       if(!(d > min_distance))
         continue;
-      const Point q(input_vertices[i][0], input_vertices[i][1], input_vertices[i][2]);
-      for(std::size_t v : m_triangles[nearest_triangle(q, std::size_t(hits[i].second - triangles.begin()))])
+      for(std::size_t v : m_triangles[nearest_triangle(input_point(far[k]), hit)])
         if(d > longest[v] * (1 + pull_tie))
         {
           longest[v] = d;
@@ -360,16 +410,21 @@ class Boundary_smoother
 
   // Moves v by `step`, or half or a quarter or an eighth of it, if rule 3 accepts and v does not end
   // farther from the input than max(its distance now, `slack`); returns whether it moved.
-  // `near_x`: the input's closest point to x.
-  bool try_step(const std::size_t v, const Coord3& x, const Coord3& near_x, const double before, const Coord3& step,
-                const Input_surface<Kernel>& input, const double slack)
+  // `near_x`, `on_input`: the input's closest point to x, and another point of the input. The distance to
+  // either bounds the distance to the input from above, which spares most closest-point queries.
+  bool try_step(const std::size_t v, const Coord3& x, const Coord3& near_x, const Coord3& on_input, const double before,
+                const Coord3& step, const Input_surface<Kernel>& input, const double slack)
   {
     const double max_distance = (std::max)(norm3(sub3(x, near_x)), slack);
     const double needed = (std::max)(before, m_bound_deg);
+    const auto near_enough = [&](const Coord3& y) {
+      return (std::min)(norm3(sub3(y, near_x)), norm3(sub3(y, on_input))) <= max_distance ||
+             input.distance(y, near_x) <= max_distance;
+    };
     for(const double s : {1., 0.5, 0.25, 0.125})
     {
       const Coord3 y = add3(x, scale3(s, step));
-      if(star_min_angle(v, y, needed) >= needed && input.distance(y, near_x) <= max_distance)
+      if(star_min_angle(v, y, needed) >= needed && near_enough(y))
       {
         m_soup.points[v] = Point(y[0], y[1], y[2]);
         return true;
@@ -381,20 +436,20 @@ class Boundary_smoother
   // Moves v toward x + step as far as rule 3 allows. When the step itself lowers the smallest angle
   // around v, its part along the gradient of that angle is removed: the rest still gets closer to the
   // target (it is the step's projection onto the half-space of directions that do not lower the angle).
-  // `near_v`: the input's closest point to v's position.
-  bool move(const std::size_t v, const Coord3& near_v, const Coord3& target, const Input_surface<Kernel>& input,
-            const double slack)
+  // `near_v`, `on_input`: the input's closest point to v's position, and another point of the input.
+  bool move(const std::size_t v, const Coord3& near_v, const Coord3& on_input, const Coord3& target,
+            const Input_surface<Kernel>& input, const double slack)
   {
     const Coord3 x = position(v);
     const Coord3 step = sub3(target, x);
     if(!(norm3(step) > negligible_step * m_mean_edge_length))
       return false;
     const double before = star_min_angle(v, x);
-    if(try_step(v, x, near_v, before, step, input, slack))
+    if(try_step(v, x, near_v, on_input, before, step, input, slack))
       return true;
     const Coord3 g = star_min_angle_gradient(v, x, gradient_step * m_mean_edge_length);
     const double gg = dot3(g, g), gs = dot3(g, step);
-    return gg > 0 && gs < 0 && try_step(v, x, near_v, before, sub3(step, scale3(gs / gg, g)), input, slack);
+    return gg > 0 && gs < 0 && try_step(v, x, near_v, on_input, before, sub3(step, scale3(gs / gg, g)), input, slack);
   }
 
   // the mean length of the boundary edges (each counted once per triangle side)
@@ -483,8 +538,8 @@ public:
       for(std::size_t i = first; i < last; ++i)
       {
         const std::size_t v = m_vertices[i];
-        nearest[v] = input.closest_point(position(v));
-        distance[i] = input.distance(position(v), nearest[v]);
+        nearest[v] = m_nearest.empty() ? input.closest_point(position(v)) : input.closest_point(position(v), m_nearest[v]);
+        distance[i] = norm3(sub3(position(v), nearest[v]));
       }
     }, 256);
     const double farthest = distance.empty() ? 0. : *std::max_element(distance.begin(), distance.end());
@@ -497,11 +552,14 @@ public:
         for(std::size_t i = first; i < last; ++i)
         {
           const std::size_t v = level[i];
+          // a pull's target is off the input: near_v stands in for the other input point
           const Coord3 target =
-            has_pull[v] ? add3(position(v), pull[v]) : input.closest_point(normal_fit(v, normals));
-          moved[v] = move(v, nearest[v], target, input, has_pull[v] ? pull_slack * norm3(pull[v]) : slack);
+            has_pull[v] ? add3(position(v), pull[v]) : input.closest_point(normal_fit(v, normals), nearest[v]);
+          moved[v] = move(v, nearest[v], has_pull[v] ? nearest[v] : target, target, input,
+                          has_pull[v] ? pull_slack * norm3(pull[v]) : slack);
         }
       }, 8);
+    m_nearest = std::move(nearest);
     return std::size_t(std::count(moved.begin(), moved.end(), 1));
   }
 };
