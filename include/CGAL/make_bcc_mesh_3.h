@@ -223,7 +223,9 @@ void mesh_triangle_mesh(const TriangleMesh& tm, const NamedParameters& np, Tetra
 
 // A polygon soup is repaired and oriented with CGAL's soup functions; if it then is a polygon mesh it
 // goes the way of a mesh (mesh_triangle_mesh), otherwise (non-manifold, not orientable) the winding
-// number's, unless Inside_test::EXACT_SIDE_OF_TRIANGLE_MESH is forced.
+// number's, unless Inside_test::EXACT_SIDE_OF_TRIANGLE_MESH is forced. A soup that is a polygon mesh
+// once repaired is consistently oriented already: orienting it would change nothing and cost as much as
+// the check.
 template <class PointRange, class PolygonRange, class NamedParameters, class Point_3>
 void mesh_polygon_soup(const PointRange& points, const PolygonRange& polygons, const NamedParameters& np,
                        Tetrahedron_soup<Point_3>& soup)
@@ -237,8 +239,8 @@ void mesh_polygon_soup(const PointRange& points, const PolygonRange& polygons, c
   Polygon_mesh_processing::repair_polygon_soup(pts, polys);
   if(polys.empty())
     throw std::invalid_argument("the input surface has no valid faces");
-  const bool oriented = Polygon_mesh_processing::orient_polygon_soup(pts, polys);
-  if(!oriented || !Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polys))
+  const auto is_mesh = [&polys]() { return Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polys); };
+  if(!is_mesh() && (!Polygon_mesh_processing::orient_polygon_soup(pts, polys) || !is_mesh()))
   {
     if(inside_test_of(np) == Inside_test::EXACT_SIDE_OF_TRIANGLE_MESH)
       throw std::invalid_argument("the input surface is not a closed, orientable 2-manifold");
