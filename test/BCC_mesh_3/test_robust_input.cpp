@@ -546,45 +546,54 @@ std::pair<double, std::size_t> untransformed_deviation(const BCC::Tetrahedron_so
 // The same mesh up to the transform: the signs, snaps and cut points are exact decisions on the doubles, the
 // decompositions compare angles with a tie tolerance (decompose_stencils.h, decomposition_tie_deg), so vertices and
 // tetrahedra must be the same, in the same order, and the vertices where the transform puts them up to rounding.
-// With smoothing (which moves vertices only, so the tetrahedra stay the same), a move is accepted by comparisons
-// of computed angles and distances, which the transform rounds differently, and one different decision moves the
-// vertices after it in the sweep. Measured: 2-3.4% of the vertices end elsewhere under scaling, 10% under the
-// offset (which rounds the input itself), up to 0.9% of the box. That is asserted as measured (at least 85% of the
-// vertices in place, volume within 0.5%), a known limit (README, "Any surface in").
+// The smoothing moves vertices only (the tetrahedra stay the same) and treats angles within a tolerance as equal
+// (smooth_boundary.h, angle_tie_deg): under scaling, which rounds at 1e-16, every vertex stays in place. An offset of
+// 1e6 rounds the input itself at 1e-10 of the box, and a move whose angle change lands within that of a tie's edge
+// still flips, moving the vertices after it in the sweep: measured on elephant, none at depth 4, 8 of 55,765
+// vertices at depth 6 (up to 3.5e-6 of the box), asserted as at most 1% and 1e-3 of the box (README, "Any surface
+// in"). Depth 6 is the regression test of a tie tolerance too small for the offset: with 1e-9 degrees, 60 of its
+// 103,943 tetrahedra changed.
+void expect_invariance(const Soup& base, const Inside_test test, const int max_depth, const bool smoothing)
+{
+  const Meshed reference = mesh(base, test, max_depth, smoothing);
+  const K::Iso_cuboid_3 box = CGAL::bounding_box(reference.mesh.points.begin(), reference.mesh.points.end());
+  const double extent = box.xmax() - box.xmin();
+  for(const auto& st : {std::array<double, 2>{1e-6, 0}, {1e6, 0}, {1, 1e6}})
+  {
+    const std::string what = std::string(smoothing ? "smoothing, " : "") + "depth " + std::to_string(max_depth) +
+                             ", scale " + std::to_string(st[0]) + ", offset " + std::to_string(st[1]);
+    const Meshed r = mesh(transformed(base, st[0], st[1]), test, max_depth, smoothing);
+    ASSERT_EQ(r.mesh.points.size(), reference.mesh.points.size()) << what;
+    EXPECT_EQ(r.mesh.tetrahedra, reference.mesh.tetrahedra) << what;
+    EXPECT_EQ(r.mesh.subdomain_indices, reference.mesh.subdomain_indices) << what;
+    const auto dev = untransformed_deviation(r.mesh, reference.mesh, st[0], st[1], 1e-9 * extent);
+    std::cout << "[ robust   ] " << what << ": largest vertex deviation " << dev.first / extent << " of the box, "
+              << dev.second << " of " << r.mesh.points.size() << " vertices beyond 1e-9 of it" << std::endl;
+    const double volume_ratio = r.volume / (st[0] * st[0] * st[0]) / reference.volume;
+    if(smoothing && st[1] != 0)
+    {
+      EXPECT_LE(dev.second, r.mesh.points.size() / 100) << what;
+      EXPECT_LE(dev.first, 1e-3 * extent) << what;
+      EXPECT_NEAR(volume_ratio, 1., 1e-6) << what;
+    }
+    else
+    {
+      EXPECT_EQ(dev.second, 0u) << what;
+      EXPECT_NEAR(volume_ratio, 1., 1e-9) << what;
+    }
+  }
+}
+
 TEST(Robust_input, Scale_and_offset_invariance)
 {
   const Soup holes = with_faces_removed(base_mesh(), 50);
   for(const bool smoothing : {false, true})
+  {
     for(const Inside_test test : {Inside_test::AUTOMATIC, Inside_test::WINDING_NUMBER})
       for(const Soup* base : {&base_mesh(), &holes})
-      {
-        const Meshed reference = mesh(*base, test, 4, smoothing);
-        const K::Iso_cuboid_3 box = CGAL::bounding_box(reference.mesh.points.begin(), reference.mesh.points.end());
-        const double extent = box.xmax() - box.xmin();
-        for(const auto& st : {std::array<double, 2>{1e-6, 0}, {1e6, 0}, {1, 1e6}})
-        {
-          const std::string what = std::string(smoothing ? "smoothing, " : "") + "scale " + std::to_string(st[0]) +
-                                   ", offset " + std::to_string(st[1]);
-          const Meshed r = mesh(transformed(*base, st[0], st[1]), test, 4, smoothing);
-          ASSERT_EQ(r.mesh.points.size(), reference.mesh.points.size()) << what;
-          EXPECT_EQ(r.mesh.tetrahedra, reference.mesh.tetrahedra) << what;
-          EXPECT_EQ(r.mesh.subdomain_indices, reference.mesh.subdomain_indices) << what;
-          const auto dev = untransformed_deviation(r.mesh, reference.mesh, st[0], st[1], 1e-9 * extent);
-          std::cout << "[ robust   ] " << what << ": largest vertex deviation " << dev.first / extent
-                    << " of the box, " << dev.second << " of " << r.mesh.points.size()
-                    << " vertices beyond 1e-9 of it" << std::endl;
-          if(smoothing)
-          {
-            EXPECT_LE(dev.second, r.mesh.points.size() * 15 / 100) << what;
-            EXPECT_NEAR(r.volume / (st[0] * st[0] * st[0]) / reference.volume, 1., 5e-3) << what;
-          }
-          else
-          {
-            EXPECT_EQ(dev.second, 0u) << what;
-            EXPECT_NEAR(r.volume / (st[0] * st[0] * st[0]) / reference.volume, 1., 1e-9) << what;
-          }
-        }
-      }
+        expect_invariance(*base, test, 4, smoothing);
+    expect_invariance(base_mesh(), Inside_test::AUTOMATIC, 6, smoothing);
+  }
 }
 
 } // namespace

@@ -25,9 +25,12 @@
 //      stays positively oriented (exact predicate), the smallest dihedral angle among them does not
 //      decrease and stays at or above the certified bound, and the vertex does not end farther from the
 //      input than it was beyond a slack (half the largest vertex distance, or 0.9 of the gap a pull closes).
-// Rule 3 makes the global minimum dihedral angle non-decreasing and never below the bound. Vertices move
-// in index order with the positions as updated so far (Gauss-Seidel); the sweep runs level by level
-// (sweep_levels), the vertices of a level in parallel, which gives the same result as one at a time: it
+//      Angles within angle_tie_deg are equal: a star whose smallest angle is clear of the floor (the smallest
+//      angle of the tetrahedra around the movable vertices) may lose that much, one at the floor must gain it,
+//      so that rounding, which the input's scale and offset change, decides nothing.
+// Rule 3 makes the minimum dihedral angle of the soup (box filling included) non-decreasing and never below the
+// bound. Vertices move in index order with the positions as updated so far (Gauss-Seidel); the sweep runs level by
+// level (sweep_levels), the vertices of a level in parallel, which gives the same result as one at a time: it
 // depends on the soup and the input only, not on threads or timing. Only vertices on a face between two different
 // subdomain indices and not on the box hull move. doc/BCC_mesh_3/smoothing.md has the measured effect.
 
@@ -75,8 +78,18 @@ constexpr double distance_slack = 0.5;
 constexpr double pull_slack = 0.9;
 
 // Relative difference of distances below which two mesh triangles are equally near an input vertex, or two pulls
-// equally long (rounding, which the input's scale and offset change, is about 1e-16).
-constexpr double pull_tie = 1e-9;
+// equally long (rounding, which the input's scale changes, is about 1e-16; an offset of 1e6 rounds the input at
+// 1e-10 of the box, some 1e-7 of a pull at depth 6).
+constexpr double pull_tie = 1e-5;
+// Difference of dihedral angles (degrees) below which they count as equal. The lattice is symmetric, so a move often
+// leaves the smallest angle of a star exactly as it was, or a star sits at an exact maximum whose difference
+// quotients cancel; rounding then decides. The input's offset changes the rounding by far more than its scale: an
+// offset of 1e6 rounds the input at 1e-10 of the box, and after two iterations the angles of elephant's stars differ
+// by up to 4e-7 degrees. A tie is 250 times that. doc/BCC_mesh_3/decisions.md, "Ties in the smoothing".
+constexpr double angle_tie_deg = 1e-4;
+// A step whose direction is within this cosine of perpendicular to the gradient of the star's smallest angle has no
+// downhill part to remove: converging vertices end with steps tangent to that angle's level set, a cosine of 0.
+constexpr double level_step_cos = 1e-3;
 
 template <class Kernel>
 using Triangle_tree = AABB_tree<AABB_traits<Kernel, AABB_triangle_primitive<Kernel, typename std::vector<typename Kernel::Triangle_3>::const_iterator> > >;
@@ -144,6 +157,7 @@ class Boundary_smoother
   Adjacency m_vertex_triangles, m_vertex_tets, m_triangle_neighbours;
   double m_mean_edge_length;
   std::vector<std::vector<std::size_t> > m_levels; // m_vertices by level of the sweep (sweep_levels)
+  double m_floor;                                  // the smallest angle no star may go below (floor())
   std::vector<Coord3> m_nearest;          // the input's closest point to each vertex at the last iteration
   std::vector<std::size_t> m_pull_hints;  // the boundary triangle nearest to each input vertex at the last pulls()
 
@@ -394,7 +408,7 @@ class Boundary_smoother
     return result;
   }
 
-  // the gradient of star_min_angle at x (central differences with step h)
+  // the gradient of star_min_angle at x (central differences with step h; a tie gives 0)
   Coord3 star_min_angle_gradient(const std::size_t v, const Coord3& x, const double h) const
   {
     Coord3 g;
@@ -403,7 +417,8 @@ class Boundary_smoother
       Coord3 plus = x, minus = x;
       plus[std::size_t(i)] += h;
       minus[std::size_t(i)] -= h;
-      g[std::size_t(i)] = (star_min_angle(v, plus) - star_min_angle(v, minus)) / (2 * h);
+      const double rise = star_min_angle(v, plus) - star_min_angle(v, minus);
+      g[std::size_t(i)] = (std::abs(rise) <= angle_tie_deg) ? 0. : rise / (2 * h);
     }
     return g;
   }
@@ -416,7 +431,10 @@ class Boundary_smoother
                 const Coord3& step, const Input_surface<Kernel>& input, const double slack)
   {
     const double max_distance = (std::max)(norm3(sub3(x, near_x)), slack);
-    const double needed = (std::max)(before, m_bound_deg);
+    // A star clear of the floor may lose a tie's worth, which then cannot reach the floor; one at the floor must
+    // gain as much. Either way a tie is decided the same whatever the rounding.
+    const double needed =
+      (std::max)(before > m_floor + angle_tie_deg ? before - angle_tie_deg : before + angle_tie_deg, m_bound_deg);
     const auto near_enough = [&](const Coord3& y) {
       return (std::min)(norm3(sub3(y, near_x)), norm3(sub3(y, on_input))) <= max_distance ||
              input.distance(y, near_x) <= max_distance;
@@ -449,7 +467,7 @@ class Boundary_smoother
       return true;
     const Coord3 g = star_min_angle_gradient(v, x, gradient_step * m_mean_edge_length);
     const double gg = dot3(g, g), gs = dot3(g, step);
-    return gg > 0 && gs < 0 && try_step(v, x, near_v, on_input, before, sub3(step, scale3(gs / gg, g)), input, slack);
+    return gg > 0 && gs < -level_step_cos * std::sqrt(gg * dot3(step, step)) && try_step(v, x, near_v, on_input, before, sub3(step, scale3(gs / gg, g)), input, slack);
   }
 
   // the mean length of the boundary edges (each counted once per triangle side)
@@ -500,6 +518,19 @@ class Boundary_smoother
     return levels;
   }
 
+  // The smallest dihedral angle of the tetrahedra around the movable vertices, the only ones a move changes: no
+  // star may end below it, so the soup's minimum does not decrease. All of them, whatever their subdomain index,
+  // so that the inside moves the same whichever side the domain is.
+  double floor() const
+  {
+    std::vector<double> star_min(m_vertices.size(), 180.);
+    parallel_for_blocks(m_vertices.size(), [&](std::size_t first, std::size_t last) {
+      for(std::size_t i = first; i < last; ++i)
+        star_min[i] = star_min_angle(m_vertices[i], position(m_vertices[i]));
+    });
+    return star_min.empty() ? 180. : *std::min_element(star_min.begin(), star_min.end());
+  }
+
   // the vertices of `triangles` not on the hull, increasing
   static std::vector<std::size_t> movable_vertices(const std::vector<std::array<std::size_t, 3> >& triangles,
                                                    const std::vector<char>& on_hull)
@@ -522,7 +553,7 @@ public:
       m_vertex_triangles(vertex_triangles(soup.points.size(), m_triangles)),
       m_vertex_tets(vertex_tets(soup, m_vertex_triangles)),
       m_triangle_neighbours(triangle_neighbours(m_triangles, m_vertex_triangles)),
-      m_mean_edge_length(mean_edge_length()), m_levels(sweep_levels())
+      m_mean_edge_length(mean_edge_length()), m_levels(sweep_levels()), m_floor(floor())
   {}
 
   const std::vector<std::size_t>& boundary_vertices() const { return m_vertices; }
