@@ -38,9 +38,9 @@ constexpr double steiner_threshold_deg = 10.;
 // Angles (degrees) that differ by at most this are ties, won by the earlier candidate of the stencil table. The
 // candidates of a tetrahedron are often congruent (mirror-image cones), so their computed angles differ only by
 // rounding, and rounding changes with the input's scale and offset: without a tolerance, scaling the input by
-// 1e-6 changed the decomposition of 1 or 2 of 16,543 tetrahedra. Scaling moves these angles by about 1e-13 degrees,
-// an offset of 1e6 (which rounds the input at 1e-10 of the box) by about 1e-7 at depth 6: with a tie of 1e-9, 60 of
-// elephant's 103,943 tetrahedra changed. The certificate lowers its bounds by 4 times this (angle_certificate.h,
+// 1e-6 changed the decomposition of 1 or 2 of 16,543 tetrahedra. Scaling moves these angles by about 1e-13 degrees;
+// an offset of 1e6 rounds the input at 1e-10 of the box, which by estimate moves them by about 1e-7 degrees at depth
+// 6 (cells of 1/64 of the box): with a tie of 1e-9, 60 of elephant's 103,943 tetrahedra changed, with 1e-5 none. The certificate lowers its bounds by 4 times this (angle_certificate.h,
 // stencil_lower_bounds).
 constexpr double decomposition_tie_deg = 1e-5;
 

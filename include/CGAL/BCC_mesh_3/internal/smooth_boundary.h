@@ -79,7 +79,7 @@ constexpr double pull_slack = 0.9;
 
 // Relative difference of distances below which two mesh triangles are equally near an input vertex, or two pulls
 // equally long (rounding, which the input's scale changes, is about 1e-16; an offset of 1e6 rounds the input at
-// 1e-10 of the box, some 1e-7 of a pull at depth 6).
+// 1e-10 of the box, by estimate about 1e-7 of a pull at depth 6, whose pulls are a quarter of a 1/64 cell or more).
 constexpr double pull_tie = 1e-5;
 // Difference of dihedral angles (degrees) below which they count as equal. The lattice is symmetric, so a move often
 // leaves the smallest angle of a star exactly as it was, or a star sits at an exact maximum whose difference
