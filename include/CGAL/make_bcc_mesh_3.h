@@ -12,6 +12,7 @@
 #include <CGAL/BCC_mesh_3/internal/BCC_mesher_3.h>
 #include <CGAL/BCC_mesh_3/internal/build_c3t3.h>
 #include <CGAL/BCC_mesh_3/internal/certified_bounds.h>
+#include <CGAL/BCC_mesh_3/internal/local_frame.h>
 #include <CGAL/BCC_mesh_3/internal/oracles/Triangle_mesh_oracle.h>
 #include <CGAL/BCC_mesh_3/internal/smooth_boundary.h>
 #include <CGAL/BCC_mesh_3/internal/oracles/Winding_number_oracle.h>
@@ -210,6 +211,15 @@ Inside_test inside_test_of(const NamedParameters& np)
   return parameters::choose_parameter(parameters::get_parameter(np, internal_np::inside_test), Inside_test::AUTOMATIC);
 }
 
+template <class NamedParameters>
+Mesher_settings mesher_settings(const NamedParameters& np, const Local_frame& frame)
+{
+  Mesher_settings s = mesher_settings(np);
+  s.sizing_field = frame.to_local(s.sizing_field);
+  return s;
+}
+
+// The mesh is made in the input's local frame (local_frame.h); a mesh that the frame moves is copied.
 template <class TriangleMesh, class NamedParameters, class Point_3>
 void mesh_triangle_mesh(const TriangleMesh& tm, const NamedParameters& np, Tetrahedron_soup<Point_3>& soup)
 {
@@ -217,15 +227,27 @@ void mesh_triangle_mesh(const TriangleMesh& tm, const NamedParameters& np, Tetra
   using parameters::get_parameter;
   using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
   const GT gt = choose_parameter<GT>(get_parameter(np, internal_np::geom_traits));
-  mesh_triangle_mesh(tm, choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, tm)),
-                     gt, mesher_settings(np), inside_test_of(np), statistics_of(np), soup);
+  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, tm));
+  const Local_frame frame(vertices(tm), [&vpm](const auto v) { return get(vpm, v); });
+  if(!frame.moves())
+  {
+    mesh_triangle_mesh(tm, vpm, gt, mesher_settings(np), inside_test_of(np), statistics_of(np), soup);
+    return;
+  }
+  Surface_mesh<typename GT::Point_3> local;
+  copy_face_graph(tm, local, parameters::vertex_point_map(vpm));
+  for(const auto v : vertices(local))
+    local.point(v) = frame.to_local(local.point(v));
+  mesh_triangle_mesh(local, local.points(), gt, mesher_settings(np, frame), inside_test_of(np), statistics_of(np),
+                     soup);
+  frame.to_input(soup);
 }
 
 // A polygon soup is repaired and oriented with CGAL's soup functions; if it then is a polygon mesh it
 // goes the way of a mesh (mesh_triangle_mesh), otherwise (non-manifold, not orientable) the winding
 // number's, unless Inside_test::EXACT_SIDE_OF_TRIANGLE_MESH is forced. A soup that is a polygon mesh
 // once repaired is consistently oriented already: orienting it would change nothing and cost as much as
-// the check.
+// the check. The mesh is made in the repaired soup's local frame (local_frame.h).
 template <class PointRange, class PolygonRange, class NamedParameters, class Point_3>
 void mesh_polygon_soup(const PointRange& points, const PolygonRange& polygons, const NamedParameters& np,
                        Tetrahedron_soup<Point_3>& soup)
@@ -239,17 +261,27 @@ void mesh_polygon_soup(const PointRange& points, const PolygonRange& polygons, c
   Polygon_mesh_processing::repair_polygon_soup(pts, polys);
   if(polys.empty())
     throw std::invalid_argument("the input surface has no valid faces");
+  const Local_frame frame(pts, [](const Input_point& p) -> const Input_point& { return p; });
+  for(Input_point& p : pts)
+    p = frame.to_local(p);
+  const Mesher_settings settings = mesher_settings(np, frame);
   const auto is_mesh = [&polys]() { return Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polys); };
   if(!is_mesh() && (!Polygon_mesh_processing::orient_polygon_soup(pts, polys) || !is_mesh()))
   {
     if(inside_test_of(np) == Inside_test::EXACT_SIDE_OF_TRIANGLE_MESH)
       throw std::invalid_argument("the input surface is not a closed, orientable 2-manifold");
-    mesh_by_winding_number(pts, polys, mesher_settings(np), statistics_of(np), soup);
-    return;
+    mesh_by_winding_number(pts, polys, settings, statistics_of(np), soup);
   }
-  Surface_mesh<Input_point> sm;
-  Polygon_mesh_processing::polygon_soup_to_polygon_mesh(pts, polys, sm);
-  mesh_triangle_mesh(sm, np, soup);
+  else
+  {
+    using Mesh = Surface_mesh<Input_point>;
+    using GT = typename GetGeomTraits<Mesh, NamedParameters>::type;
+    Mesh sm;
+    Polygon_mesh_processing::polygon_soup_to_polygon_mesh(pts, polys, sm);
+    mesh_triangle_mesh(sm, sm.points(), parameters::choose_parameter<GT>(parameters::get_parameter(np, internal_np::geom_traits)),
+                       settings, inside_test_of(np), statistics_of(np), soup);
+  }
+  frame.to_input(soup);
 }
 
 template <class C3T3, class Point_3>

@@ -7,6 +7,7 @@
 // translated by 1e6 give the same mesh up to the transform.
 
 #include <CGAL/make_bcc_mesh_3.h>
+#include <CGAL/BCC_mesh_3/internal/local_frame.h>
 #include <CGAL/BCC_mesh_3/internal/oracles/Winding_number_oracle.h>
 #include <CGAL/BCC_mesh_3/internal/validation.h>
 #include <CGAL/BCC_mesh_3/mesh_quality.h>
@@ -525,6 +526,16 @@ Soup transformed(const Soup& s, double scale, double shift)
   return t;
 }
 
+// Every coordinate rounded to a multiple of 2^-20: adding 1e6 (whose unit in the last place is 2^-33) is then exact.
+Soup on_binary_grid(const Soup& s)
+{
+  const auto round = [](double x) { return std::ldexp(std::nearbyint(std::ldexp(x, 20)), -20); };
+  Soup t = s;
+  for(Point& p : t.points)
+    p = Point(round(p.x()), round(p.y()), round(p.z()));
+  return t;
+}
+
 // Largest |untransformed point - reference point| over the vertices, and how many of them are farther than `tol`.
 std::pair<double, std::size_t> untransformed_deviation(const BCC::Tetrahedron_soup<Point>& m,
                                                        const BCC::Tetrahedron_soup<Point>& reference, double scale,
@@ -543,45 +554,86 @@ std::pair<double, std::size_t> untransformed_deviation(const BCC::Tetrahedron_so
   return {deviation, far};
 }
 
-// The same mesh up to the transform: the signs, snaps and cut points are exact decisions on the doubles, the
-// decompositions compare angles with a tie tolerance (decompose_stencils.h, decomposition_tie_deg), so vertices and
-// tetrahedra must be the same, in the same order, and the vertices where the transform puts them up to rounding.
-// The smoothing moves vertices only (the tetrahedra stay the same) and treats angles within a tolerance as equal
-// (smooth_boundary.h, angle_tie_deg): under scaling, which rounds at 1e-16, every vertex stays in place. An offset of
-// 1e6 rounds the input itself at 1e-10 of the box, and a move whose angle change lands within that of a tie's edge
-// still flips, moving the vertices after it in the sweep: measured on elephant, none at depth 4, 8 of 55,765
-// vertices at depth 6 (up to 3.5e-6 of the box), asserted as at most 1% and 1e-3 of the box (README, "Any surface
-// in"). Depth 6 is the regression test of a tie tolerance too small for the offset: with 1e-9 degrees, 60 of its
-// 103,943 tetrahedra changed.
-void expect_invariance(const Soup& base, const Inside_test test, const int max_depth, const bool smoothing)
+// `base` and `base` transformed by x -> scale x + shift mesh to the same tetrahedra, in the same order, with the
+// same labels; at most a fraction `moved` of the vertices are farther than 1e-9 of the box from where the transform puts them.
+void expect_same_mesh(const Soup& base, const double scale, const double shift, const Inside_test test,
+                      const int max_depth, const bool smoothing, const double moved)
 {
   const Meshed reference = mesh(base, test, max_depth, smoothing);
   const K::Iso_cuboid_3 box = CGAL::bounding_box(reference.mesh.points.begin(), reference.mesh.points.end());
   const double extent = box.xmax() - box.xmin();
-  for(const auto& st : {std::array<double, 2>{1e-6, 0}, {1e6, 0}, {1, 1e6}})
-  {
-    const std::string what = std::string(smoothing ? "smoothing, " : "") + "depth " + std::to_string(max_depth) +
-                             ", scale " + std::to_string(st[0]) + ", offset " + std::to_string(st[1]);
-    const Meshed r = mesh(transformed(base, st[0], st[1]), test, max_depth, smoothing);
-    ASSERT_EQ(r.mesh.points.size(), reference.mesh.points.size()) << what;
-    EXPECT_EQ(r.mesh.tetrahedra, reference.mesh.tetrahedra) << what;
-    EXPECT_EQ(r.mesh.subdomain_indices, reference.mesh.subdomain_indices) << what;
-    const auto dev = untransformed_deviation(r.mesh, reference.mesh, st[0], st[1], 1e-9 * extent);
-    std::cout << "[ robust   ] " << what << ": largest vertex deviation " << dev.first / extent << " of the box, "
-              << dev.second << " of " << r.mesh.points.size() << " vertices beyond 1e-9 of it" << std::endl;
-    const double volume_ratio = r.volume / (st[0] * st[0] * st[0]) / reference.volume;
-    if(smoothing && st[1] != 0)
-    {
-      EXPECT_LE(dev.second, r.mesh.points.size() / 100) << what;
-      EXPECT_LE(dev.first, 1e-3 * extent) << what;
-      EXPECT_NEAR(volume_ratio, 1., 1e-6) << what;
-    }
-    else
-    {
-      EXPECT_EQ(dev.second, 0u) << what;
-      EXPECT_NEAR(volume_ratio, 1., 1e-9) << what;
-    }
-  }
+  const std::string what = std::string(smoothing ? "smoothing, " : "") + "depth " + std::to_string(max_depth) +
+                           ", scale " + std::to_string(scale) + ", offset " + std::to_string(shift);
+  const Meshed r = mesh(transformed(base, scale, shift), test, max_depth, smoothing);
+  ASSERT_EQ(r.mesh.points.size(), reference.mesh.points.size()) << what;
+  EXPECT_EQ(r.mesh.tetrahedra, reference.mesh.tetrahedra) << what;
+  EXPECT_EQ(r.mesh.subdomain_indices, reference.mesh.subdomain_indices) << what;
+  const auto dev = untransformed_deviation(r.mesh, reference.mesh, scale, shift, 1e-9 * extent);
+  std::cout << "[ robust   ] " << what << ": largest vertex deviation " << dev.first / extent << " of the box, "
+            << dev.second << " of " << r.mesh.points.size() << " vertices beyond 1e-9 of it" << std::endl;
+  EXPECT_LE(double(dev.second), moved * double(r.mesh.points.size())) << what;
+  EXPECT_LE(dev.first, (moved == 0 ? 1e-9 : 1e-6) * extent) << what;
+  EXPECT_NEAR(r.volume / (scale * scale * scale) / reference.volume, 1., 1e-9) << what;
+}
+
+// The same mesh up to the transform. The signs, snaps and cut points are exact decisions on the doubles, the
+// decompositions compare angles with a tie tolerance (decompose_stencils.h, decomposition_tie_deg), the smoothing
+// treats angles within a tolerance as equal (smooth_boundary.h, angle_tie_deg), and the mesher works in a frame
+// near the input (local_frame.h). Scaling rounds the input at 1e-16 and every vertex stays in place. An offset of
+// 1e6 that is exact (the input on a binary grid) gives the same input in the local frame, so the same mesh to the
+// last bit before the output's rounding. An offset that rounds the input (at 1e-10 of the box) makes another input:
+// with smoothing, a move whose angle change lands within that of a tie's edge goes the other way; measured on
+// elephant, none at depths 4 and 6 (before the local frame, 8 of 55,765 vertices at depth 6, up to 3.5e-6 of the
+// box), asserted as at most 1 in 1,000 and 1e-6 of the box (README, "Any surface in"). Depth 6 is the regression
+// test of a tie tolerance too small for the offset: with 1e-9 degrees, 60 of its 103,943 tetrahedra changed.
+void expect_invariance(const Soup& base, const Inside_test test, const int max_depth, const bool smoothing)
+{
+  expect_same_mesh(base, 1e-6, 0, test, max_depth, smoothing, 0);
+  expect_same_mesh(base, 1e6, 0, test, max_depth, smoothing, 0);
+  expect_same_mesh(on_binary_grid(base), 1, 1e6, test, max_depth, smoothing, 0);
+  expect_same_mesh(base, 1, 1e6, test, max_depth, smoothing, smoothing ? 1e-3 : 0);
+}
+
+// The local frame moves an input only where the translation is exact, by a multiple of a power of two at least as
+// large as the input.
+TEST(Robust_input, Local_frame)
+{
+  const auto frame_of = [](const std::vector<Point>& points) {
+    return BCC::internal::Local_frame(points, [](const Point& p) -> const Point& { return p; });
+  };
+  EXPECT_FALSE(frame_of({Point(-1, -2, -3), Point(1, 4, 0.5)}).moves()) << "boxes across the origin stay";
+  const Point p(1e6 + 0.25, 7, -3);
+  const auto far = frame_of({p, Point(1e6 + 0.75, 7.5, -2.5)});
+  ASSERT_TRUE(far.moves());
+  const Point local = far.to_local(p);
+  for(int k = 0; k < 3; ++k)
+    EXPECT_LE(std::abs(local[k]), 0.5) << "near the origin, at the input's scale";
+  BCC::Tetrahedron_soup<Point> soup;
+  soup.points = {local};
+  far.to_input(soup);
+  EXPECT_EQ(soup.points[0], p) << "and back exactly";
+  // the origin of x would be 1, and 1 - 0.3 rounds (0.3's last bit is below the unit in the last place of 0.7):
+  // x stays, y moves by 7
+  const auto rounding = frame_of({Point(0.3, 7, 0), Point(1.2, 7.5, 0.5)});
+  EXPECT_EQ(rounding.to_local(Point(0.3, 7, 0)), Point(0.3, 0, 0));
+}
+
+// A sizing field is asked in input coordinates: the same field, translated with the input, gives the same mesh.
+TEST(Robust_input, Sizing_field_in_input_coordinates)
+{
+  const Soup base = on_binary_grid(base_mesh());
+  const double cut = base.points[0].x();
+  const auto mesh_with_field = [](const Soup& s, const double x_fine) {
+    BCC::Tetrahedron_soup<Point> r = BCC::make_tetrahedron_soup(
+      s.points, s.polygons,
+      BCC::parameters::max_depth(5).smoothing(false).sizing_field(
+        [x_fine](const CGAL::Epick::Point_3& p) { return p.x() < x_fine ? 0.02 : 1.; }));
+    return r;
+  };
+  const auto reference = mesh_with_field(base, cut);
+  const auto moved = mesh_with_field(transformed(base, 1, 1e6), cut + 1e6);
+  EXPECT_EQ(moved.tetrahedra, reference.tetrahedra);
+  EXPECT_GT(reference.tetrahedra.size(), mesh_with_field(base, -1e9).tetrahedra.size()) << "the field refines";
 }
 
 TEST(Robust_input, Scale_and_offset_invariance)

@@ -7,6 +7,7 @@
 #define CGAL_BCC_MESH_3_INTERNAL_BCC_MESHER_3_H
 
 // The driver: owns the data and runs the stages in the order the data flows through them.
+//   0  local_frame.h          (make_bcc_mesh_3.h) the input translated near the origin, exactly
 //   1  build_octree.h         top-down octree over the lattice cube, refined near the surface, balanced
 //   2  build_graded_bcc_lattice.h  graded BCC nodes and tetrahedra on the octree leaves, or
 //      build_bcc_lattice.h    the uniform lattice (no grading: every leaf at max_depth, built directly)
