@@ -278,37 +278,15 @@ std::vector<Decided_tet> decide_cut_tets(const Lattice& lattice, const Cut_point
   return decided;
 }
 
-// Writes the output soup: lattice nodes, then the surviving cut points, then Steiner points. `decided`
-// (decide_cut_tets, after any snap re-decided what it changed) holds every tetrahedron still cut.
-template <class Lattice, class Oracle, class Point_3>
-void decompose_stencils(const Lattice& lattice, const std::vector<std::int8_t>& signs,
-                        const Cut_points& cuts, const std::vector<Decided_tet>& decided, const Oracle& oracle,
-                        Domain domain, Tetrahedron_soup<Point_3>& soup, std::size_t& steiner_points)
+// The output of lattice tetrahedra [first, last), handed to `out`: out.tetrahedron(corners, subdomain) for every
+// output tetrahedron and out.steiner_point(p) (which returns its vertex index) for every Steiner point, in
+// lattice order. `d` points at the first entry of `decided` for a tetrahedron at or after `first`.
+template <class Lattice, class Oracle, class Output>
+void decompose_block(const Lattice& lattice, const std::vector<std::int8_t>& signs,
+                     const std::vector<std::size_t>& cut_vertex, const Decided_tet* d, const Oracle& oracle,
+                     Domain domain, std::size_t first, std::size_t last, Output& out)
 {
-  soup.points.clear();
-  soup.points.reserve(lattice.nodes.size() + cuts.edges.size());
-  for(const Coord3& p : lattice.nodes)
-    soup.points.emplace_back(p[0], p[1], p[2]);
-  std::vector<std::size_t> cut_vertex(cuts.edges.size(), Cut_tet::no_cut);
-  for(std::size_t e = 0; e < cuts.edges.size(); ++e)
-  {
-    const Cut_edge& c = cuts.edges[e];
-    if(signs[c.inside] > 0 && signs[c.outside] < 0)
-    {
-      cut_vertex[e] = soup.points.size();
-      const Coord3 p = cut_point_coordinates(lattice, c);
-      soup.points.emplace_back(p[0], p[1], p[2]);
-    }
-  }
-
-  soup.tetrahedra.clear();
-  soup.subdomain_indices.clear();
-  soup.tetrahedra.reserve(lattice.tets.size() + lattice.tets.size() / 8);
-  soup.subdomain_indices.reserve(soup.tetrahedra.capacity());
-  steiner_points = 0;
-
-  std::size_t next_decided = 0;
-  for(std::size_t ti = 0; ti < lattice.tets.size(); ++ti)
+  for(std::size_t ti = first; ti < last; ++ti)
   {
     const std::array<Node_id, 4>& tet = lattice.tets[ti];
     const std::array<int, 4> s = tet_signs(lattice, ti, signs);
@@ -324,34 +302,115 @@ void decompose_stencils(const Lattice& lattice, const std::vector<std::int8_t>& 
             c[k] += lattice.nodes[tet[i]][k] / 4;
         inside = oracle.sign(c) == POSITIVE;
       }
-      soup.tetrahedra.push_back({tet[0], tet[1], tet[2], tet[3]});
-      soup.subdomain_indices.push_back(subdomain_of_side(inside, domain));
+      out.tetrahedron({tet[0], tet[1], tet[2], tet[3]}, subdomain_of_side(inside, domain));
       continue;
     }
 
-    while(decided[next_decided].tet < ti)
-      ++next_decided;
-    const Decided_tet& d = decided[next_decided];
-    CGAL_assertion(d.tet == ti && d.cut);
+    while(d->tet < ti)
+      ++d;
+    CGAL_assertion(d->tet == ti && d->cut);
     std::array<std::size_t, 11> global;
     for(int i = 0; i < 4; ++i)
       global[i] = tet[i];
     for(int e = 0; e < 6; ++e)
-      if(d.edge_cut[e] != Decided_tet::no_cut)
-        global[4 + e] = cut_vertex[d.edge_cut[e]];
-    if(d.decomposition.uses_steiner)
-    {
-      global[stencil::steiner_vertex] = soup.points.size();
-      soup.points.emplace_back(d.steiner_point[0], d.steiner_point[1], d.steiner_point[2]);
-      ++steiner_points;
-    }
+      if(d->edge_cut[e] != Decided_tet::no_cut)
+        global[4 + e] = cut_vertex[d->edge_cut[e]];
+    if(d->decomposition.uses_steiner)
+      global[stencil::steiner_vertex] = out.steiner_point(d->steiner_point);
     for(int side = 0; side < 2; ++side)
-      for(const stencil::Local_tet& t : side == 0 ? *d.decomposition.inside : *d.decomposition.outside)
-      {
-        soup.tetrahedra.push_back({global[t[0]], global[t[1]], global[t[2]], global[t[3]]});
-        soup.subdomain_indices.push_back(subdomain_of_side(side == 0, domain));
-      }
+      for(const stencil::Local_tet& t : side == 0 ? *d->decomposition.inside : *d->decomposition.outside)
+        out.tetrahedron({global[t[0]], global[t[1]], global[t[2]], global[t[3]]}, subdomain_of_side(side == 0, domain));
   }
+}
+
+// What decompose_block writes, counted.
+struct Block_size
+{
+  std::size_t tetrahedra = 0, steiner_points = 0;
+  void tetrahedron(const std::array<std::size_t, 4>&, int) { ++tetrahedra; }
+  std::size_t steiner_point(const Coord3&) { return steiner_points++; }
+};
+
+// decompose_block's output, written into `soup` from the block's offsets.
+template <class Point_3>
+struct Block_writer
+{
+  Tetrahedron_soup<Point_3>& soup;
+  std::size_t next_tet, next_point;
+  void tetrahedron(const std::array<std::size_t, 4>& t, int subdomain)
+  {
+    soup.tetrahedra[next_tet] = t;
+    soup.subdomain_indices[next_tet++] = subdomain;
+  }
+  std::size_t steiner_point(const Coord3& p)
+  {
+    soup.points[next_point] = Point_3(p[0], p[1], p[2]);
+    return next_point++;
+  }
+};
+
+// Writes the output soup: lattice nodes, then the surviving cut points, then Steiner points, and the tetrahedra
+// in lattice order. `decided` (decide_cut_tets, after any snap re-decided what it changed) holds every
+// tetrahedron still cut. The blocks of lattice tetrahedra are first counted, then written at their offsets, both
+// in parallel: the blocks are fixed, so the soup is the same whatever the threads.
+template <class Lattice, class Oracle, class Point_3>
+void decompose_stencils(const Lattice& lattice, const std::vector<std::int8_t>& signs,
+                        const Cut_points& cuts, const std::vector<Decided_tet>& decided, const Oracle& oracle,
+                        Domain domain, Tetrahedron_soup<Point_3>& soup, std::size_t& steiner_points)
+{
+  std::vector<std::size_t> cut_vertex(cuts.edges.size(), Cut_tet::no_cut);
+  std::size_t cut_points = 0;
+  for(std::size_t e = 0; e < cuts.edges.size(); ++e)
+    if(signs[cuts.edges[e].inside] > 0 && signs[cuts.edges[e].outside] < 0)
+      cut_vertex[e] = lattice.nodes.size() + cut_points++;
+
+  const std::size_t n = lattice.tets.size();
+  const std::size_t blocks = (n + parallel_grain - 1) / parallel_grain;
+  std::vector<const Decided_tet*> first_decided(blocks);
+  std::vector<Block_size> sizes(blocks);
+  const auto block_end = [n](std::size_t b) { return (std::min)(n, (b + 1) * parallel_grain); };
+  parallel_for_blocks(blocks, [&](std::size_t first, std::size_t last) {
+    for(std::size_t b = first; b < last; ++b)
+    {
+      const auto d = std::lower_bound(decided.begin(), decided.end(), b * parallel_grain,
+                                      [](const Decided_tet& x, std::size_t t) { return x.tet < t; });
+      first_decided[b] = decided.data() + (d - decided.begin());
+      decompose_block(lattice, signs, cut_vertex, first_decided[b], oracle, domain, b * parallel_grain,
+                      block_end(b), sizes[b]);
+    }
+  }, 1);
+
+  std::vector<std::size_t> tet_offset(blocks + 1, 0), point_offset(blocks + 1, lattice.nodes.size() + cut_points);
+  for(std::size_t b = 0; b < blocks; ++b)
+  {
+    tet_offset[b + 1] = tet_offset[b] + sizes[b].tetrahedra;
+    point_offset[b + 1] = point_offset[b] + sizes[b].steiner_points;
+  }
+  steiner_points = point_offset[blocks] - point_offset[0];
+  soup.points.resize(point_offset[blocks]);
+  soup.tetrahedra.resize(tet_offset[blocks]);
+  soup.subdomain_indices.resize(tet_offset[blocks]);
+
+  parallel_for_blocks(lattice.nodes.size(), [&](std::size_t first, std::size_t last) {
+    for(std::size_t v = first; v < last; ++v)
+      soup.points[v] = Point_3(lattice.nodes[v][0], lattice.nodes[v][1], lattice.nodes[v][2]);
+  });
+  parallel_for_blocks(cuts.edges.size(), [&](std::size_t first, std::size_t last) {
+    for(std::size_t e = first; e < last; ++e)
+      if(cut_vertex[e] != Cut_tet::no_cut)
+      {
+        const Coord3 p = cut_point_coordinates(lattice, cuts.edges[e]);
+        soup.points[cut_vertex[e]] = Point_3(p[0], p[1], p[2]);
+      }
+  });
+  parallel_for_blocks(blocks, [&](std::size_t first, std::size_t last) {
+    for(std::size_t b = first; b < last; ++b)
+    {
+      Block_writer<Point_3> out{soup, tet_offset[b], point_offset[b]};
+      decompose_block(lattice, signs, cut_vertex, first_decided[b], oracle, domain, b * parallel_grain, block_end(b),
+                      out);
+    }
+  }, 1);
 }
 
 } // namespace internal
