@@ -7,6 +7,7 @@
 #define CGAL_BCC_MESH_3_IO_WRITE_TETRAHEDRON_SOUP_H
 
 #include <CGAL/BCC_mesh_3/Tetrahedron_soup.h>
+#include <CGAL/BCC_mesh_3/internal/huge_pages.h>
 
 #include <CGAL/config.h>
 #include <CGAL/number_utils.h>
@@ -105,7 +106,7 @@ inline bool boundary_triangles(const Written_soup& w, std::vector<Boundary_trian
   };
   if(w.tets.size() > (std::numeric_limits<std::uint32_t>::max)() / 4)
     return false;
-  std::vector<Record> records(4 * w.tets.size());
+  std::vector<Record> records = CGAL::BCC_mesh_3::internal::vector_in_huge_pages<Record>(4 * w.tets.size());
   for(std::size_t t = 0; t < w.tets.size(); ++t)
     for(int k = 0; k < 4; ++k)
     {

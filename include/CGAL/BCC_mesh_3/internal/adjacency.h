@@ -11,6 +11,9 @@
 
 #include <array>
 #include <cstddef>
+#include <CGAL/BCC_mesh_3/internal/huge_pages.h>
+
+#include <algorithm>
 #include <vector>
 
 namespace CGAL {
@@ -25,13 +28,15 @@ struct Adjacency
   Adjacency() = default;
   // `pairs` (key, item) with key < number_of_keys
   Adjacency(const std::size_t number_of_keys, const std::vector<std::array<std::size_t, 2> >& pairs)
-    : offsets(number_of_keys + 1, 0), items(pairs.size())
+    : offsets(vector_in_huge_pages<std::size_t>(number_of_keys + 1, 0)),
+      items(vector_in_huge_pages<std::size_t>(pairs.size()))
   {
     for(const auto& p : pairs)
       ++offsets[p[0] + 1];
     for(std::size_t k = 0; k < number_of_keys; ++k)
       offsets[k + 1] += offsets[k];
-    std::vector<std::size_t> next(offsets.begin(), offsets.end() - 1);
+    std::vector<std::size_t> next = vector_in_huge_pages<std::size_t>(number_of_keys);
+    std::copy(offsets.begin(), offsets.end() - 1, next.begin());
     for(const auto& p : pairs)
       items[next[p[0]]++] = p[1];
   }

@@ -6,6 +6,7 @@
 #ifndef CGAL_BCC_MESH_3_INTERNAL_BUILD_BCC_LATTICE_H
 #define CGAL_BCC_MESH_3_INTERNAL_BUILD_BCC_LATTICE_H
 
+#include <CGAL/BCC_mesh_3/internal/huge_pages.h>
 #include <CGAL/BCC_mesh_3/internal/types.h>
 
 #include <CGAL/Bbox_3.h>
@@ -83,7 +84,9 @@ inline void build_uniform_bcc_lattice(const Bbox_3& bbox, int depth, Bcc_lattice
     return Node_id(first_centre + i + n * (j + std::int64_t(n) * k));
   };
 
-  lattice.nodes.resize(std::size_t(first_centre + std::int64_t(n) * n * n));
+  const std::size_t node_count = std::size_t(first_centre + std::int64_t(n) * n * n);
+  reserve_in_huge_pages(lattice.nodes, node_count);
+  lattice.nodes.resize(node_count);
   for(std::int64_t k = 0; k <= n; ++k)
     for(std::int64_t j = 0; j <= n; ++j)
       for(std::int64_t i = 0; i <= n; ++i)
@@ -110,9 +113,9 @@ inline void build_uniform_bcc_lattice(const Bbox_3& bbox, int depth, Bcc_lattice
   const std::size_t interior_tets = std::size_t(3) * n * n * (n - 1) * 4;
   const std::size_t boundary_tets = std::size_t(6) * n * n * 2;
   lattice.tets.clear();
-  lattice.tets.reserve(interior_tets + boundary_tets);
+  reserve_in_huge_pages(lattice.tets, interior_tets + boundary_tets);
   lattice.tet_classes.clear();
-  lattice.tet_classes.reserve(interior_tets + boundary_tets);
+  reserve_in_huge_pages(lattice.tet_classes, interior_tets + boundary_tets);
 
   for(int axis = 0; axis < 3; ++axis)
   {

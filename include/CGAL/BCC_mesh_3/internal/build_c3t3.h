@@ -22,6 +22,7 @@
 // uninitialised, and the time-stamp assertions inside is_valid() then fail.
 
 #include <CGAL/BCC_mesh_3/Tetrahedron_soup.h>
+#include <CGAL/BCC_mesh_3/internal/huge_pages.h>
 #include <CGAL/BCC_mesh_3/internal/parallel.h>
 
 #include <CGAL/assertions.h>
@@ -89,6 +90,7 @@ public:
       return Face_matching_error::TOO_LARGE;
 
     // vertex -> incident tetrahedra, checking the index tuples on the way
+    reserve_in_huge_pages(incident_offsets, number_of_points + 1);
     incident_offsets.assign(number_of_points + 1, 0);
     for(std::size_t t = 0; t < m; ++t)
     {
@@ -112,6 +114,7 @@ public:
     }
     for(std::size_t v = 0; v < number_of_points; ++v)
       incident_offsets[v + 1] += incident_offsets[v];
+    reserve_in_huge_pages(incident_tets, incident_offsets[number_of_points]);
     incident_tets.resize(incident_offsets[number_of_points]);
     {
       std::vector<std::uint32_t> fill(incident_offsets.begin(), incident_offsets.end() - 1);
@@ -123,6 +126,7 @@ public:
 
     // Each face is filed under its smallest filed vertex. The vertices go in chunks, in parallel; a chunk
     // stops at its first error, and the first chunk's is reported, as a loop in vertex order would.
+    reserve_in_huge_pages(opposite, 4 * m);
     opposite.assign(4 * m, no_face);
     const std::size_t chunks = (number_of_points + parallel_grain - 1) / parallel_grain;
     std::vector<std::pair<Face_matching_error, std::size_t> > errors(chunks, {Face_matching_error::NONE, 0});

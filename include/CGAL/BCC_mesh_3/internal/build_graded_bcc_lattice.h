@@ -52,6 +52,7 @@
 // in distinct situations; `graded_tet_class_shape` gives one positively oriented representative each.
 
 #include <CGAL/BCC_mesh_3/internal/build_octree.h>
+#include <CGAL/BCC_mesh_3/internal/huge_pages.h>
 #include <CGAL/BCC_mesh_3/internal/types.h>
 
 #include <array>
@@ -157,6 +158,8 @@ public:
 
     const std::vector<std::uint32_t> leaves = t.leaves();
     m_index.reserve(leaves.size() * 3);
+    reserve_in_huge_pages(m_lattice.int_nodes, leaves.size() * 3);
+    reserve_in_huge_pages(m_lattice.nodes, leaves.size() * 3);
     for(std::uint32_t c : leaves) // corners first, then centres: the order of the uniform lattice
     {
       const Int3 p = corner(c);
@@ -167,8 +170,8 @@ public:
     for(std::uint32_t c : leaves)
       add_node(centre(c));
 
-    m_lattice.tets.reserve(leaves.size() * 26);
-    m_lattice.tet_classes.reserve(leaves.size() * 26);
+    reserve_in_huge_pages(m_lattice.tets, leaves.size() * 26);
+    reserve_in_huge_pages(m_lattice.tet_classes, leaves.size() * 26);
     for(std::uint32_t c : leaves)
       for(int axis = 0; axis < 3; ++axis)
         for(int side = 0; side < 2; ++side)

@@ -49,6 +49,7 @@
 
 #include <CGAL/BCC_mesh_3/named_parameters.h>
 #include <CGAL/BCC_mesh_3/internal/build_bcc_lattice.h>
+#include <CGAL/BCC_mesh_3/internal/huge_pages.h>
 #include <CGAL/BCC_mesh_3/internal/types.h>
 
 #include <CGAL/Bbox_3.h>
@@ -317,6 +318,7 @@ void build_octree(const TriangleRange& triangles, const Bbox_3& bbox, const Octr
   }
 
   std::vector<Triangle_data> tris;
+  reserve_in_huge_pages(tris, triangles.size());
   for(const auto& t : triangles)
   {
     Triangle_data d;

@@ -15,6 +15,7 @@
 #include <CGAL/BCC_mesh_3/internal/build_bcc_lattice.h>
 #include <CGAL/BCC_mesh_3/internal/compute_cut_points.h>
 #include <CGAL/BCC_mesh_3/internal/dihedral_angles.h>
+#include <CGAL/BCC_mesh_3/internal/huge_pages.h>
 #include <CGAL/BCC_mesh_3/internal/parallel.h>
 #include <CGAL/BCC_mesh_3/internal/stencil_table.h>
 
@@ -387,6 +388,9 @@ void decompose_stencils(const Lattice& lattice, const std::vector<std::int8_t>& 
     point_offset[b + 1] = point_offset[b] + sizes[b].steiner_points;
   }
   steiner_points = point_offset[blocks] - point_offset[0];
+  reserve_in_huge_pages(soup.points, point_offset[blocks]);
+  reserve_in_huge_pages(soup.tetrahedra, tet_offset[blocks]);
+  reserve_in_huge_pages(soup.subdomain_indices, tet_offset[blocks]);
   soup.points.resize(point_offset[blocks]);
   soup.tetrahedra.resize(tet_offset[blocks]);
   soup.subdomain_indices.resize(tet_offset[blocks]);

@@ -11,6 +11,8 @@
 // block order afterwards, so the output does not depend on the number of threads or on scheduling
 // (doc/BCC_mesh_3/decisions.md, "Threads").
 
+#include <CGAL/BCC_mesh_3/internal/huge_pages.h>
+
 #include <algorithm>
 #include <cstddef>
 #include <iterator>
@@ -75,7 +77,7 @@ std::vector<T> parallel_gather(std::size_t n, const Block& block)
   for(const auto& p : parts)
     total += p.size();
   std::vector<T> all;
-  all.reserve(total);
+  reserve_in_huge_pages(all, total);
   for(auto& p : parts)
     all.insert(all.end(), std::make_move_iterator(p.begin()), std::make_move_iterator(p.end()));
   return all;

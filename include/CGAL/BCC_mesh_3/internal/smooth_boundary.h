@@ -38,6 +38,7 @@
 #include <CGAL/BCC_mesh_3/internal/adjacency.h>
 #include <CGAL/BCC_mesh_3/internal/coord3_operations.h>
 #include <CGAL/BCC_mesh_3/internal/dihedral_angles.h>
+#include <CGAL/BCC_mesh_3/internal/huge_pages.h>
 #include <CGAL/BCC_mesh_3/internal/parallel.h>
 #include <CGAL/BCC_mesh_3/internal/soup_boundary_faces.h>
 
@@ -112,6 +113,8 @@ public:
     for(auto& t : triangles)
       std::sort(t.begin(), t.end());
     std::sort(triangles.begin(), triangles.end());
+    reserve_in_huge_pages(m_triangles, triangles.size());
+    reserve_in_huge_pages(m_vertices, 3 * triangles.size());
     for(const auto& t : triangles)
     {
       const Triangle tr(to_point(t[0]), to_point(t[1]), to_point(t[2]));
@@ -207,6 +210,7 @@ class Boundary_smoother
   static Adjacency vertex_tets(const Tetrahedron_soup<Point>& soup, const Adjacency& vertex_triangles)
   {
     std::vector<std::array<std::size_t, 2> > pairs;
+    reserve_in_huge_pages(pairs, 4 * soup.tetrahedra.size()); // an upper bound: only what is used is touched
     for(std::size_t t = 0; t < soup.tetrahedra.size(); ++t)
       for(std::size_t v : soup.tetrahedra[t])
         if(vertex_triangles.begin(v) != vertex_triangles.end(v))
@@ -328,7 +332,9 @@ class Boundary_smoother
   {
     std::vector<Triangle> triangles;
     std::vector<std::size_t> triangle_of; // boundary triangle of each non-degenerate Triangle
-    std::vector<std::size_t> index_of(m_triangles.size(), std::size_t(-1)); // inverse of triangle_of
+    reserve_in_huge_pages(triangles, m_triangles.size());
+    reserve_in_huge_pages(triangle_of, m_triangles.size());
+    std::vector<std::size_t> index_of = vector_in_huge_pages(m_triangles.size(), std::size_t(-1)); // inverse of triangle_of
     for(std::size_t f = 0; f < m_triangles.size(); ++f)
     {
       const auto& t = m_triangles[f];
@@ -340,9 +346,9 @@ class Boundary_smoother
         triangle_of.push_back(f);
       }
     }
-    std::vector<Coord3> result(m_soup.points.size(), Coord3{0, 0, 0});
-    std::vector<double> longest(m_soup.points.size(), min_distance);
-    has_pull.assign(m_soup.points.size(), 0);
+    std::vector<Coord3> result = vector_in_huge_pages(m_soup.points.size(), Coord3{0, 0, 0});
+    std::vector<double> longest = vector_in_huge_pages(m_soup.points.size(), min_distance);
+    has_pull = vector_in_huge_pages<char>(m_soup.points.size(), 0);
     if(triangles.empty())
       return result;
     const auto input_point = [&](const std::size_t i) {
@@ -501,7 +507,8 @@ class Boundary_smoother
   // sweep in index order: levels in turn, each in parallel, give that sweep's result to the bit.
   std::vector<std::vector<std::size_t> > sweep_levels() const
   {
-    std::vector<std::size_t> level(m_soup.points.size(), 0); // 0: not movable, or not reached yet
+    // 0: not movable, or not reached yet
+    std::vector<std::size_t> level = vector_in_huge_pages<std::size_t>(m_soup.points.size(), 0);
     std::vector<std::vector<std::size_t> > levels;
     for(const std::size_t v : m_vertices)
     {
@@ -563,7 +570,7 @@ public:
   {
     const std::vector<Coord3> normals = filtered_normals(area_normals());
     // A vertex moves once an iteration, so these closest points still hold when its turn comes.
-    std::vector<Coord3> nearest(m_soup.points.size());
+    std::vector<Coord3> nearest = vector_in_huge_pages<Coord3>(m_soup.points.size());
     std::vector<double> distance(m_vertices.size());
     parallel_for_blocks(m_vertices.size(), [&](std::size_t first, std::size_t last) {
       for(std::size_t i = first; i < last; ++i)
@@ -577,7 +584,7 @@ public:
     const double slack = distance_slack * farthest;
     std::vector<char> has_pull;
     const std::vector<Coord3> pull = pulls(input.vertices(), attraction_distance * m_mean_edge_length, has_pull);
-    std::vector<char> moved(m_soup.points.size(), 0);
+    std::vector<char> moved = vector_in_huge_pages<char>(m_soup.points.size(), 0);
     for(const std::vector<std::size_t>& level : m_levels)
       parallel_for_blocks(level.size(), [&](std::size_t first, std::size_t last) {
         for(std::size_t i = first; i < last; ++i)
