@@ -20,4 +20,4 @@ cxx="$(command -v clang++ || command -v clang++-14)"
   -lgtest -lgtest_main -lpthread -lgmp -lmpfr
 BCC_DATA_DIR="${data}" UBSAN_OPTIONS=print_stacktrace=1 \
   "${build}/test_robust_input_sanitized" \
-  --gtest_filter='Robust_input.No_enclosed_volume_is_rejected:Robust_input.Non_manifold_edges_and_vertices:Robust_input.Scale_and_offset_invariance'
+  --gtest_filter='Robust_input.No_enclosed_volume_is_rejected:Robust_input.Non_manifold_edges_and_vertices:Robust_input.Local_frame:Robust_input.Scale_and_offset_invariance'
