@@ -284,16 +284,19 @@ void mesh_polygon_soup(const PointRange& points, const PolygonRange& polygons, c
   frame.to_input(soup);
 }
 
-template <class C3T3, class Point_3>
-C3T3 soup_to_c3t3(const Tetrahedron_soup<Point_3>& soup, Statistics* stats)
+// The C3T3 of the mesher's soup, built on as many threads as the mesher was given (`threads`).
+template <class C3T3, class Point_3, class NamedParameters>
+C3T3 soup_to_c3t3(const Tetrahedron_soup<Point_3>& soup, const NamedParameters& np)
 {
   Real_timer timer;
   timer.start();
   C3T3 c3t3;
+  bool built = false;
   // the mesher's tetrahedra fill the lattice box, a ball: the TDS self-check is left to the tests
-  if(!build_c3t3(soup, c3t3, false))
+  with_threads(mesher_settings(np).threads, [&]() { built = build_c3t3(soup, c3t3, false); });
+  if(!built)
     throw std::runtime_error("BCC_mesh_3: the tetrahedra do not form a valid triangulation (please report)");
-  if(stats)
+  if(Statistics* stats = statistics_of(np))
     stats->timings_s.emplace_back("c3t3", timer.time());
   return c3t3;
 }
@@ -432,7 +435,8 @@ auto make_tetrahedron_soup(const PointRange& points, const PolygonRange& polygon
 ///       self-intersections, the winding number otherwise}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{threads}
-///     \cgalParamDescription{number of threads of the parallel stages (signs, cut points, stencil decisions)}
+///     \cgalParamDescription{number of threads of the parallel stages (signs, cut points, stencils, smoothing,
+///       most of the C3T3's construction)}
 ///     \cgalParamType{`int`}
 ///     \cgalParamDefault{1}
 ///     \cgalParamExtra{0 uses every hardware thread; without TBB (`CGAL_LINKED_WITH_TBB`) one thread runs.
@@ -491,7 +495,7 @@ make_bcc_mesh_3(const TriangleMesh& tm, const NamedParameters& np = parameters::
     typename GetVertexPointMap<TriangleMesh, NamedParameters>::const_type>::value_type>::Kernel;
   using Result = typename Default::Get<C3T3, BCC_mesh_3::Default_c3t3<K> >::type;
   const auto soup = BCC_mesh_3::make_tetrahedron_soup(tm, np);
-  return BCC_mesh_3::internal::soup_to_c3t3<Result>(soup, BCC_mesh_3::internal::statistics_of(np));
+  return BCC_mesh_3::internal::soup_to_c3t3<Result>(soup, np);
 }
 
 /// \ingroup PkgBCCMesh3Ref
@@ -516,7 +520,7 @@ make_bcc_mesh_3(const PointRange& points, const PolygonRange& polygons,
   using K = typename Kernel_traits<typename std::iterator_traits<typename PointRange::const_iterator>::value_type>::Kernel;
   using Result = typename Default::Get<C3T3, BCC_mesh_3::Default_c3t3<K> >::type;
   const auto soup = BCC_mesh_3::make_tetrahedron_soup(points, polygons, np);
-  return BCC_mesh_3::internal::soup_to_c3t3<Result>(soup, BCC_mesh_3::internal::statistics_of(np));
+  return BCC_mesh_3::internal::soup_to_c3t3<Result>(soup, np);
 }
 
 } // namespace CGAL

@@ -282,6 +282,20 @@ Bare_point to_bare_point(const Point_3& p)
 // build_c3t3
 // ---------------------------------------------------------------------------------------------
 
+// Whether pred(i) holds for every i in [0, n), evaluated in parallel blocks (each block stops at its first failure).
+template <class Predicate>
+bool all_blocks(const std::size_t n, const Predicate& pred)
+{
+  const std::size_t blocks = (n + parallel_grain - 1) / parallel_grain;
+  std::vector<char> ok(blocks, 1);
+  parallel_for_blocks(blocks, [&](std::size_t first, std::size_t last) {
+    for(std::size_t b = first; b < last; ++b)
+      for(std::size_t i = b * parallel_grain; i < (std::min)(n, (b + 1) * parallel_grain) && ok[b]; ++i)
+        ok[b] = pred(i);
+  }, 1);
+  return std::find(ok.begin(), ok.end(), 0) == ok.end();
+}
+
 // `tds.is_valid()`; with assertions on, CGAL asserts inside is_valid() instead of returning false, so an
 // assertion failure is taken as "invalid" as well.
 template <class Tds>
@@ -363,10 +377,13 @@ bool build_c3t3(const Tetrahedron_soup<Point_3>& soup, C3T3& c3t3, bool check_td
   {
     typename Tr::Geom_traits::Orientation_3 orientation = tr.geom_traits().orientation_3_object();
     typename Tr::Geom_traits::Construct_point_3 cp = tr.geom_traits().construct_point_3_object();
-    for(const std::array<std::size_t, 4>& T : tets)
-      if(orientation(cp(vh[T[0]]->point()), cp(vh[T[1]]->point()), cp(vh[T[2]]->point()), cp(vh[T[3]]->point())) !=
-         CGAL::POSITIVE)
-        return fail();
+    const bool all_positive = all_blocks(m, [&](std::size_t t) {
+      const std::array<std::size_t, 4>& T = tets[t];
+      return orientation(cp(vh[T[0]]->point()), cp(vh[T[1]]->point()), cp(vh[T[2]]->point()),
+                         cp(vh[T[3]]->point())) == CGAL::POSITIVE;
+    });
+    if(!all_positive)
+      return fail();
   }
 
   // finite cells and their adjacencies
@@ -379,9 +396,17 @@ bool build_c3t3(const Tetrahedron_soup<Point_3>& soup, C3T3& c3t3, bool check_td
     const std::array<std::size_t, 4>& T = tets[t];
     cells[t] = tds.create_cell(vh[T[0]], vh[T[1]], vh[T[2]], vh[T[3]]);
   }
-  for(std::size_t v = 0; v < n; ++v)
-    if(matching.is_used(v))
-      vh[v]->set_cell(cells[matching.incident_tets[matching.incident_offsets[v]]]);
+  parallel_for_blocks(n, [&](std::size_t first, std::size_t last) {
+    for(std::size_t v = first; v < last; ++v)
+      if(matching.is_used(v))
+        vh[v]->set_cell(cells[matching.incident_tets[matching.incident_offsets[v]]]);
+  });
+  // every face slot is written once, by the face with the smaller id
+  parallel_for_blocks(4 * m, [&](std::size_t first, std::size_t last) {
+    for(Face_id f = Face_id(first); f < last; ++f)
+      if(opposite[f] != no_face && f < opposite[f])
+        tds.set_adjacency(cells[f / 4], int(f % 4), cells[opposite[f] / 4], int(opposite[f] % 4));
+  });
 
   // infinite cells: (inf, y, x, z) for the outward triple (x, y, z) of a hull face
   struct Hull_edge
@@ -404,13 +429,8 @@ bool build_c3t3(const Tetrahedron_soup<Point_3>& soup, C3T3& c3t3, bool check_td
   {
     const std::size_t t = f / 4;
     const int k = int(f % 4);
-    const Face_id g = opposite[f];
-    if(g != no_face)
-    {
-      if(f < g)
-        tds.set_adjacency(cells[t], k, cells[g / 4], int(g % 4));
+    if(opposite[f] != no_face)
       continue;
-    }
     const int* o = outward_face_vertices[k];
     const std::size_t x = tets[t][o[0]], y = tets[t][o[1]], z = tets[t][o[2]];
     Cell_handle c = tds.create_cell(inf, vh[y], vh[x], vh[z]);
@@ -440,39 +460,47 @@ bool build_c3t3(const Tetrahedron_soup<Point_3>& soup, C3T3& c3t3, bool check_td
   if(check_tds && !tds_is_valid(tds))
     return fail();
 
-  // the complex: cells, facets, vertex dimensions and indices
+  // The complex, through the element setters (the counts come from the rescan): the cells and the vertices'
+  // defaults (dimension 3, the label of their first tetrahedron) in parallel blocks, then the facets between
+  // different labels, gathered in parallel and set in id order, on both sides, with their vertices (dimension 2
+  // and the patch of the last such facet).
   const std::vector<int>& label = soup.subdomain_indices;
-  for(std::size_t t = 0; t < m; ++t)
-    if(label[t] != 0)
-      c3t3.add_to_complex(cells[t], Subdomain_index(label[t]));
-  for(std::size_t v = 0; v < n; ++v)
+  const auto other_label = [&](Face_id f) { return opposite[f] == no_face ? 0 : label[opposite[f] / 4]; };
+  parallel_for_blocks(m, [&](std::size_t first, std::size_t last) {
+    for(std::size_t t = first; t < last; ++t)
+      if(label[t] != 0)
+        c3t3.set_subdomain_index(cells[t], Subdomain_index(label[t]));
+  });
+  parallel_for_blocks(n, [&](std::size_t first, std::size_t last) {
+    for(std::size_t v = first; v < last; ++v)
+      if(matching.is_used(v))
+      {
+        c3t3.set_dimension(vh[v], 3);
+        c3t3.set_index(vh[v], Index(Subdomain_index(label[matching.incident_tets[matching.incident_offsets[v]]])));
+      }
+  });
+  const std::vector<Face_id> complex_facets =
+    parallel_gather<Face_id>(4 * m, [&](std::size_t first, std::size_t last, std::vector<Face_id>& out) {
+      for(Face_id f = Face_id(first); f < last; ++f)
+        if(label[f / 4] != other_label(f) && (opposite[f] == no_face || f < opposite[f]))
+          out.push_back(f);
+    });
+  for(const Face_id f : complex_facets)
   {
-    if(!matching.is_used(v))
-      continue;
-    vh[v]->set_dimension(3);
-    c3t3.set_index(vh[v], Index(Subdomain_index(label[matching.incident_tets[matching.incident_offsets[v]]])));
-  }
-  for(Face_id f = 0; f < 4 * m; ++f)
-  {
-    const std::size_t t = f / 4;
-    const Face_id g = opposite[f];
-    const int a = label[t];
-    const int b = (g == no_face) ? 0 : label[g / 4];
-    if(a == b || (g != no_face && g < f))
-      continue;
     Surface_patch_index patch;
-    if(!make_surface_patch_index(a, b, patch))
+    if(!make_surface_patch_index(label[f / 4], other_label(f), patch))
       return fail();
+    const Cell_handle c = cells[f / 4];
     const int k = int(f % 4);
-    c3t3.add_to_complex(cells[t], k, patch);
+    const typename Tr::Facet mirror = tr.mirror_facet(typename Tr::Facet(c, k));
+    c3t3.set_surface_patch_index(c, k, patch);
+    c3t3.set_surface_patch_index(mirror.first, mirror.second, patch);
     for(int j = 0; j < 4; ++j)
-    {
-      if(j == k)
-        continue;
-      const Vertex_handle w = cells[t]->vertex(j);
-      w->set_dimension(2);
-      c3t3.set_index(w, Index(patch));
-    }
+      if(j != k)
+      {
+        c3t3.set_dimension(c->vertex(j), 2);
+        c3t3.set_index(c->vertex(j), Index(patch));
+      }
   }
   c3t3.rescan_after_load_of_triangulation();
   return true;
