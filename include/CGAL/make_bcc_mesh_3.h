@@ -413,7 +413,7 @@ auto make_tetrahedron_soup(const PointRange& points, const PolygonRange& polygon
 ///     \cgalParamType{`CGAL::BCC_mesh_3::Sizing_field`, any callable `double(const CGAL::Epick::Point_3&)`}
 ///     \cgalParamDefault{none}
 ///     \cgalParamExtra{must return positive finite sizes (else `std::invalid_argument`); ignored when
-///       `grading` is `false`}
+///       `grading` is `false`; called concurrently when `threads` is not 1}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{grading}
 ///     \cgalParamDescription{if `false`, the uniform BCC lattice of depth `max_depth` is used, with no octree}
@@ -435,8 +435,8 @@ auto make_tetrahedron_soup(const PointRange& points, const PolygonRange& polygon
 ///       self-intersections, the winding number otherwise}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{threads}
-///     \cgalParamDescription{number of threads of the parallel stages (signs, cut points, stencils, smoothing,
-///       most of the C3T3's construction)}
+///     \cgalParamDescription{number of threads of the parallel stages (octree, signs, cut points, stencils,
+///       smoothing, most of the C3T3's construction)}
 ///     \cgalParamType{`int`}
 ///     \cgalParamDefault{1}
 ///     \cgalParamExtra{0 uses every hardware thread; without TBB (`CGAL_LINKED_WITH_TBB`) one thread runs.

@@ -231,7 +231,8 @@ unspecified_type face_size_rule(CGAL::BCC_mesh_3::Face_size_rule value);
 /// \brief sets a sizing field: an octree cell is split while its side exceeds the field's value at its
 /// centre, down to `max_depth`, whether it meets the surface or not.
 /// Type `CGAL::BCC_mesh_3::Sizing_field` (any callable `double(const CGAL::Epick::Point_3&)`), default none.
-/// The field must return positive finite sizes. Needs the graded lattice (`grading(true)`).
+/// The field must return positive finite sizes, and may be called concurrently when `threads` is not 1. Needs the
+/// graded lattice (`grading(true)`).
 unspecified_type sizing_field(CGAL::BCC_mesh_3::Sizing_field value);
 
 /// \ingroup PkgBCCMesh3Ref

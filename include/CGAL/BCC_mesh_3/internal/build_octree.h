@@ -50,6 +50,7 @@
 #include <CGAL/BCC_mesh_3/named_parameters.h>
 #include <CGAL/BCC_mesh_3/internal/build_bcc_lattice.h>
 #include <CGAL/BCC_mesh_3/internal/huge_pages.h>
+#include <CGAL/BCC_mesh_3/internal/parallel.h>
 #include <CGAL/BCC_mesh_3/internal/types.h>
 
 #include <CGAL/Bbox_3.h>
@@ -191,30 +192,42 @@ inline void balance_octree(Bcc_octree& octree)
   std::vector<std::vector<std::uint32_t> > by_depth(octree.max_depth + 1);
   for(std::uint32_t c : octree.leaves())
     by_depth[octree.cells[c].depth].push_back(c);
+  // Splits forced in the pass of depth d create leaves of depth < d only, queued for the later passes; they
+  // make cells finer, so a (leaf, direction) whose neighbour is fine enough when the pass starts stays so. The
+  // pairs that are not are found in parallel and then handled in the serial order: the same splits, the same
+  // cell numbers.
+  const std::size_t no_directions = directions.size();
   for(int d = octree.max_depth; d >= 2; --d)
   {
-    // Splits forced here create leaves of depth < d only, queued for the later passes.
-    for(std::size_t i = 0; i < by_depth[d].size(); ++i)
+    const std::vector<std::uint32_t>& level = by_depth[d];
+    const std::int64_t s = octree.cell_size(d);
+    const auto neighbour_point = [&](std::uint32_t c, const std::array<int, 3>& dir) {
+      std::array<std::int64_t, 3> p;
+      for(int a = 0; a < 3; ++a)
+        p[a] = std::int64_t(octree.cells[c].min[a]) + (dir[a] < 0 ? -1 : (dir[a] > 0 ? s : 0));
+      return p;
+    };
+    const auto too_coarse = [&](const std::array<std::int64_t, 3>& p) {
+      const std::int32_t n = octree.locate(p[0], p[1], p[2]);
+      return n >= 0 && octree.cells[n].depth + 1 < d ? n : -1;
+    };
+    const std::vector<std::size_t> unbalanced =
+      parallel_gather<std::size_t>(level.size(), [&](std::size_t first, std::size_t last, std::vector<std::size_t>& out) {
+        for(std::size_t i = first; i < last; ++i)
+          if(octree.is_leaf(level[i])) // else split after it was queued
+            for(std::size_t j = 0; j < no_directions; ++j)
+              if(too_coarse(neighbour_point(level[i], directions[j])) >= 0)
+                out.push_back(i * no_directions + j);
+      });
+    for(const std::size_t pair : unbalanced)
     {
-      const std::uint32_t c = by_depth[d][i];
-      if(!octree.is_leaf(c))
-        continue; // split after it was queued
-      const std::int64_t s = octree.cell_size(d);
-      for(const auto& dir : directions)
+      const std::array<std::int64_t, 3> p = neighbour_point(level[pair / no_directions], directions[pair % no_directions]);
+      for(std::int32_t n = too_coarse(p); n >= 0; n = too_coarse(p))
       {
-        std::int64_t p[3];
-        for(int a = 0; a < 3; ++a)
-          p[a] = std::int64_t(octree.cells[c].min[a]) + (dir[a] < 0 ? -1 : (dir[a] > 0 ? s : 0));
-        for(;;)
-        {
-          const std::int32_t n = octree.locate(p[0], p[1], p[2]);
-          if(n < 0 || octree.cells[n].depth + 1 >= d)
-            break;
-          const std::int32_t first = octree.split(std::size_t(n));
-          const int child_depth = octree.cells[first].depth;
-          for(int o = 0; o < 8; ++o)
-            by_depth[child_depth].push_back(std::uint32_t(first + o));
-        }
+        const std::int32_t first = octree.split(std::size_t(n));
+        const int child_depth = octree.cells[first].depth;
+        for(int o = 0; o < 8; ++o)
+          by_depth[child_depth].push_back(std::uint32_t(first + o));
       }
     }
   }
@@ -289,6 +302,89 @@ inline bool is_not_flat(const std::vector<Triangle_data>& tris, const std::vecto
   return false;
 }
 
+// The top-down refinement's split rule (see the top of this file) and its depth-first pass.
+struct Refinement
+{
+  const std::vector<Triangle_data>& tris;
+  const Octree_settings& settings;
+  double finest; // side of a finest cell
+
+  bool touches_cube_boundary(const Bcc_octree& octree, std::size_t c) const
+  {
+    const Octree_cell& cell = octree.cells[c];
+    const std::int64_t size = octree.cell_size(cell.depth), n = std::int64_t(octree.finest_per_side());
+    for(int i = 0; i < 3; ++i)
+      if(cell.min[i] == 0 || std::int64_t(cell.min[i]) + size == n)
+        return true;
+    return false;
+  }
+
+  // `ids`: the triangles overlapping cell c.
+  bool should_split(const Bcc_octree& octree, std::size_t c, const std::vector<std::uint32_t>& ids) const
+  {
+    const int d = octree.cells[c].depth;
+    if(d >= octree.max_depth)
+      return false;
+    const double side = finest * double(octree.cell_size(d));
+    if(settings.sizing_field && field_size_at_centre(settings.sizing_field, octree.cell_bbox(c)) < side)
+      return true;
+    if(ids.empty())
+      return false;
+    if(d < settings.min_depth || settings.uniform_surface || touches_cube_boundary(octree, c))
+      return true;
+    if(settings.face_size_rule == Face_size_rule::SPLIT_LONG_FACES &&
+       std::any_of(ids.begin(), ids.end(), [&](std::uint32_t id) { return tris[id].longest_edge2 > side * side; }))
+      return true;
+    if(settings.face_size_rule == Face_size_rule::STOP_AT_FACE_SIZE)
+    {
+      const Bbox_3 box = octree.cell_bbox(c);
+      if(std::none_of(ids.begin(), ids.end(), [&](std::uint32_t id) { return lies_inside(tris[id].bbox, box); }))
+        return false;
+    }
+    return is_not_flat(tris, ids, settings.flatness);
+  }
+
+  // Refines the subtree of `octree`'s cell 0, a leaf whose parent overlaps the triangles `parent_ids`, depth
+  // first: the children of a split cell get the next eight cell numbers, then each child's subtree in turn.
+  void refine(Bcc_octree& octree, const std::vector<std::uint32_t>& parent_ids) const
+  {
+    // candidates[d]: the triangles overlapping the current cell of depth d
+    std::vector<std::vector<std::uint32_t> > candidates(std::size_t(octree.max_depth) + 1);
+    const auto visit = [&](std::size_t c, const std::vector<std::uint32_t>& parent) {
+      const Bbox_3 box = octree.cell_bbox(c);
+      std::vector<std::uint32_t>& mine = candidates[octree.cells[c].depth];
+      mine.clear();
+      for(std::uint32_t id : parent)
+        if(CGAL::do_overlap(tris[id].bbox, box) && CGAL::do_intersect(tris[id].triangle, box))
+          mine.push_back(id);
+      octree.cells[c].touches_surface = !mine.empty();
+      return should_split(octree, c, mine);
+    };
+    if(!visit(0, parent_ids))
+      return;
+    // explicit stack of (cell, next octant to visit)
+    std::vector<std::pair<std::uint32_t, int> > stack;
+    octree.split(0);
+    stack.emplace_back(0, 0);
+    while(!stack.empty())
+    {
+      auto& top = stack.back();
+      if(top.second == 8)
+      {
+        stack.pop_back();
+        continue;
+      }
+      const std::uint32_t child = std::uint32_t(octree.cells[top.first].first_child + top.second);
+      ++top.second;
+      if(visit(child, candidates[octree.cells[child].depth - 1]))
+      {
+        octree.split(child);
+        stack.emplace_back(child, 0);
+      }
+    }
+  }
+};
+
 } // namespace octree_detail
 
 // Stage 1 entry point. `triangles` is a range of triangles, each indexable as t[0], t[1], t[2] giving
@@ -349,79 +445,43 @@ void build_octree(const TriangleRange& triangles, const Bbox_3& bbox, const Octr
     tris.push_back(d);
   }
 
-  // Depth-first refinement; candidates[d] holds the triangles overlapping the current cell of depth d.
-  std::vector<std::vector<std::uint32_t> > candidates(max_depth + 1);
-  candidates[0].reserve(tris.size());
+  const Refinement refinement{tris, settings, octree.cube_side / double(octree.finest_per_side())};
+  std::vector<std::uint32_t> root_candidates;
+  root_candidates.reserve(tris.size());
   {
     const Bbox_3 root = octree.cell_bbox(0);
     for(std::uint32_t i = 0; i < tris.size(); ++i)
       if(CGAL::do_overlap(tris[i].bbox, root) && CGAL::do_intersect(tris[i].triangle, root))
-        candidates[0].push_back(i);
+        root_candidates.push_back(i);
   }
-
-  const double finest = octree.cube_side / double(octree.finest_per_side());
-  const auto touches_cube_boundary = [&](std::size_t c) {
-    const Octree_cell& cell = octree.cells[c];
-    const std::int64_t size = octree.cell_size(cell.depth), n = std::int64_t(octree.finest_per_side());
-    for(int i = 0; i < 3; ++i)
-      if(cell.min[i] == 0 || std::int64_t(cell.min[i]) + size == n)
-        return true;
-    return false;
-  };
-  const auto should_split = [&](std::size_t c) {
-    const int d = octree.cells[c].depth;
-    if(d >= max_depth)
-      return false;
-    const double side = finest * double(octree.cell_size(d));
-    if(settings.sizing_field && field_size_at_centre(settings.sizing_field, octree.cell_bbox(c)) < side)
-      return true;
-    const std::vector<std::uint32_t>& ids = candidates[d];
-    if(ids.empty())
-      return false;
-    if(d < settings.min_depth || settings.uniform_surface || touches_cube_boundary(c))
-      return true;
-    if(settings.face_size_rule == Face_size_rule::SPLIT_LONG_FACES &&
-       std::any_of(ids.begin(), ids.end(), [&](std::uint32_t id) { return tris[id].longest_edge2 > side * side; }))
-      return true;
-    if(settings.face_size_rule == Face_size_rule::STOP_AT_FACE_SIZE)
-    {
-      const Bbox_3 box = octree.cell_bbox(c);
-      if(std::none_of(ids.begin(), ids.end(), [&](std::uint32_t id) { return lies_inside(tris[id].bbox, box); }))
-        return false;
-    }
-    return is_not_flat(tris, ids, settings.flatness);
-  };
-
-  // Explicit stack of (cell, next octant to visit).
-  std::vector<std::pair<std::uint32_t, int> > stack;
-  octree.cells[0].touches_surface = !candidates[0].empty();
-  if(should_split(0))
+  octree.cells[0].touches_surface = !root_candidates.empty();
+  if(refinement.should_split(octree, 0, root_candidates))
   {
+    // The root's eight subtrees are refined independently, in parallel, each in an octree of its own, then
+    // spliced in the order of the depth-first refinement: the root's children 1-8, then the descendants of
+    // each child in turn, so the cells are numbered as by one serial depth-first pass whatever the threads.
     octree.split(0);
-    stack.emplace_back(0, 0);
-  }
-  while(!stack.empty())
-  {
-    auto& top = stack.back();
-    if(top.second == 8)
+    std::vector<Bcc_octree> subtrees(8, Bcc_octree{octree.origin, octree.cube_side, max_depth, {}});
+    parallel_for_blocks(8, [&](std::size_t first, std::size_t last) {
+      for(std::size_t o = first; o < last; ++o)
+      {
+        subtrees[o].cells.assign(1, octree.cells[1 + o]);
+        refinement.refine(subtrees[o], root_candidates);
+      }
+    }, 1);
+    for(std::size_t o = 0; o < 8; ++o)
     {
-      stack.pop_back();
-      continue;
-    }
-    const std::uint32_t child = std::uint32_t(octree.cells[top.first].first_child + top.second);
-    ++top.second;
-    const int d = octree.cells[child].depth;
-    const Bbox_3 box = octree.cell_bbox(child);
-    std::vector<std::uint32_t>& mine = candidates[d];
-    mine.clear();
-    for(std::uint32_t id : candidates[d - 1])
-      if(CGAL::do_overlap(tris[id].bbox, box) && CGAL::do_intersect(tris[id].triangle, box))
-        mine.push_back(id);
-    octree.cells[child].touches_surface = !mine.empty();
-    if(should_split(child))
-    {
-      octree.split(child);
-      stack.emplace_back(child, 0);
+      const std::int32_t base = std::int32_t(octree.cells.size()) - 1; // local cell k > 0 is cell base + k
+      for(std::size_t k = 0; k < subtrees[o].cells.size(); ++k)
+      {
+        Octree_cell cell = subtrees[o].cells[k];
+        if(cell.first_child >= 0)
+          cell.first_child += base;
+        if(k == 0)
+          octree.cells[1 + o] = cell;
+        else
+          octree.cells.push_back(cell);
+      }
     }
   }
 
