@@ -688,7 +688,10 @@ void run(const Options& o, std::string& subject)
   if(report || histogram)
   {
     progress(o, "measuring (quality, Hausdorff distances)");
-    r.quality = BCC::quality_report(soup, in.points, input_triangles(in.polygons));
+    // the Hausdorff queries run in parallel, on the threads the mesher had
+    BCC::internal::with_threads(o.threads, [&]() {
+      r.quality = BCC::quality_report(soup, in.points, input_triangles(in.polygons));
+    });
     r.has_quality = true;
   }
   r.timings.emplace_back("quality", lap(timer));

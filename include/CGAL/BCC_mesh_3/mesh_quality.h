@@ -10,6 +10,7 @@
 #include <CGAL/BCC_mesh_3/internal/build_c3t3.h>
 #include <CGAL/BCC_mesh_3/internal/coord3_operations.h>
 #include <CGAL/BCC_mesh_3/internal/dihedral_angles.h>
+#include <CGAL/BCC_mesh_3/internal/parallel.h>
 #include <CGAL/BCC_mesh_3/internal/soup_boundary_faces.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -278,30 +279,40 @@ Hausdorff_distances hausdorff_from_triangles(const std::vector<typename K::Point
   if(!(h.input_bbox_diagonal > 0))
     return h;
 
-  // one direction: random samples of (points, triangles) and its vertices, distances to `tree`
+  // distances to `tree`, in parallel blocks (the tree only reads), in the order of `queries`
+  auto distances = [](const std::vector<Point>& queries, const Tree& tree) {
+    std::vector<double> d(queries.size());
+    internal::parallel_for_blocks(queries.size(), [&](std::size_t first, std::size_t last) {
+      for(std::size_t i = first; i < last; ++i)
+        d[i] = std::sqrt(CGAL::to_double(tree.squared_distance(queries[i])));
+    }, 256);
+    return d;
+  };
+  // one direction: random samples of (points, triangles) and its vertices, distances to `tree`; the sum runs in
+  // sample order, so the figures do not depend on the threads
   auto one_side = [&](const std::vector<Point>& points, const std::vector<std::array<std::size_t, 3> >& triangles,
                       const Tree& tree, double& max_d, double& mean_d, std::size_t& n_samples) {
-    const std::vector<Point> samples = area_uniform_samples(points, triangles, number_of_samples, seed);
+    const std::vector<double> sample_d = distances(area_uniform_samples(points, triangles, number_of_samples, seed), tree);
     double sum = 0, mx = 0;
-    for(const Point& p : samples)
+    for(const double d : sample_d)
     {
-      const double d = std::sqrt(CGAL::to_double(tree.squared_distance(p)));
       sum += d;
       mx = (std::max)(mx, d);
     }
-    mean_d = samples.empty() ? 0. : sum / double(samples.size());
+    mean_d = sample_d.empty() ? 0. : sum / double(sample_d.size());
     std::vector<char> seen(points.size(), 0);
-    std::size_t n_vertices = 0;
+    std::vector<Point> vertices;
     for(const std::array<std::size_t, 3>& t : triangles)
       for(std::size_t v : t)
         if(!seen[v])
         {
           seen[v] = 1;
-          ++n_vertices;
-          mx = (std::max)(mx, std::sqrt(CGAL::to_double(tree.squared_distance(points[v]))));
+          vertices.push_back(points[v]);
         }
+    for(const double d : distances(vertices, tree))
+      mx = (std::max)(mx, d);
     max_d = mx;
-    n_samples = samples.size() + n_vertices;
+    n_samples = sample_d.size() + vertices.size();
   };
 
   auto make_triangles = [](const std::vector<Point>& points, const std::vector<std::array<std::size_t, 3> >& tris) {
