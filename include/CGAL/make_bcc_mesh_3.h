@@ -227,7 +227,8 @@ void mesh_triangle_mesh(const TriangleMesh& tm, const NamedParameters& np, Tetra
   using parameters::get_parameter;
   using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
   const GT gt = choose_parameter<GT>(get_parameter(np, internal_np::geom_traits));
-  const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, tm));
+  const auto vpm =
+    choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, tm));
   const Local_frame frame(vertices(tm), [&vpm](const auto v) { return get(vpm, v); });
   if(!frame.moves())
   {
@@ -278,8 +279,8 @@ void mesh_polygon_soup(const PointRange& points, const PolygonRange& polygons, c
     using GT = typename GetGeomTraits<Mesh, NamedParameters>::type;
     Mesh sm;
     Polygon_mesh_processing::polygon_soup_to_polygon_mesh(pts, polys, sm);
-    mesh_triangle_mesh(sm, sm.points(), parameters::choose_parameter<GT>(parameters::get_parameter(np, internal_np::geom_traits)),
-                       settings, inside_test_of(np), statistics_of(np), soup);
+    const GT gt = parameters::choose_parameter<GT>(parameters::get_parameter(np, internal_np::geom_traits));
+    mesh_triangle_mesh(sm, sm.points(), gt, settings, inside_test_of(np), statistics_of(np), soup);
   }
   frame.to_input(soup);
 }

@@ -555,7 +555,8 @@ std::pair<double, std::size_t> untransformed_deviation(const BCC::Tetrahedron_so
 }
 
 // `base` and `base` transformed by x -> scale x + shift mesh to the same tetrahedra, in the same order, with the
-// same labels; at most a fraction `moved` of the vertices are farther than 1e-9 of the box from where the transform puts them.
+// same labels; at most a fraction `moved` of the vertices are farther than 1e-9 of the box from where the transform
+// puts them.
 void expect_same_mesh(const Soup& base, const double scale, const double shift, const Inside_test test,
                       const int max_depth, const bool smoothing, const double moved)
 {

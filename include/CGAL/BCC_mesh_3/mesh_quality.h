@@ -292,7 +292,8 @@ Hausdorff_distances hausdorff_from_triangles(const std::vector<typename K::Point
   // sample order, so the figures do not depend on the threads
   auto one_side = [&](const std::vector<Point>& points, const std::vector<std::array<std::size_t, 3> >& triangles,
                       const Tree& tree, double& max_d, double& mean_d, std::size_t& n_samples) {
-    const std::vector<double> sample_d = distances(area_uniform_samples(points, triangles, number_of_samples, seed), tree);
+    const std::vector<double> sample_d =
+      distances(area_uniform_samples(points, triangles, number_of_samples, seed), tree);
     double sum = 0, mx = 0;
     for(const double d : sample_d)
     {

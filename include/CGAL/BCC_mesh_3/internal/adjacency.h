@@ -9,11 +9,11 @@
 // Compressed rows (key -> items), the one incidence structure of the extra snap (cut tetrahedra around a
 // node) and the smoothing (triangles and tetrahedra around a vertex).
 
-#include <array>
-#include <cstddef>
 #include <CGAL/BCC_mesh_3/internal/huge_pages.h>
 
 #include <algorithm>
+#include <array>
+#include <cstddef>
 #include <vector>
 
 namespace CGAL {

@@ -282,20 +282,6 @@ Bare_point to_bare_point(const Point_3& p)
 // build_c3t3
 // ---------------------------------------------------------------------------------------------
 
-// Whether pred(i) holds for every i in [0, n), evaluated in parallel blocks (each block stops at its first failure).
-template <class Predicate>
-bool all_blocks(const std::size_t n, const Predicate& pred)
-{
-  const std::size_t blocks = (n + parallel_grain - 1) / parallel_grain;
-  std::vector<char> ok(blocks, 1);
-  parallel_for_blocks(blocks, [&](std::size_t first, std::size_t last) {
-    for(std::size_t b = first; b < last; ++b)
-      for(std::size_t i = b * parallel_grain; i < (std::min)(n, (b + 1) * parallel_grain) && ok[b]; ++i)
-        ok[b] = pred(i);
-  }, 1);
-  return std::find(ok.begin(), ok.end(), 0) == ok.end();
-}
-
 // `tds.is_valid()`; with assertions on, CGAL asserts inside is_valid() instead of returning false, so an
 // assertion failure is taken as "invalid" as well.
 template <class Tds>
@@ -377,7 +363,7 @@ bool build_c3t3(const Tetrahedron_soup<Point_3>& soup, C3T3& c3t3, bool check_td
   {
     typename Tr::Geom_traits::Orientation_3 orientation = tr.geom_traits().orientation_3_object();
     typename Tr::Geom_traits::Construct_point_3 cp = tr.geom_traits().construct_point_3_object();
-    const bool all_positive = all_blocks(m, [&](std::size_t t) {
+    const bool all_positive = all_of_parallel(m, [&](std::size_t t) {
       const std::array<std::size_t, 4>& T = tets[t];
       return orientation(cp(vh[T[0]]->point()), cp(vh[T[1]]->point()), cp(vh[T[2]]->point()),
                          cp(vh[T[3]]->point())) == CGAL::POSITIVE;

@@ -57,6 +57,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Intersections_3/Bbox_3_Triangle_3.h>
 
+#include <boost/range/irange.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -196,7 +198,7 @@ inline void balance_octree(Bcc_octree& octree)
   // make cells finer, so a (leaf, direction) whose neighbour is fine enough when the pass starts stays so. The
   // pairs that are not are found in parallel and then handled in the serial order: the same splits, the same
   // cell numbers.
-  const std::size_t no_directions = directions.size();
+  const std::size_t direction_count = directions.size();
   for(int d = octree.max_depth; d >= 2; --d)
   {
     const std::vector<std::uint32_t>& level = by_depth[d];
@@ -211,17 +213,18 @@ inline void balance_octree(Bcc_octree& octree)
       const std::int32_t n = octree.locate(p[0], p[1], p[2]);
       return n >= 0 && octree.cells[n].depth + 1 < d ? n : -1;
     };
-    const std::vector<std::size_t> unbalanced =
-      parallel_gather<std::size_t>(level.size(), [&](std::size_t first, std::size_t last, std::vector<std::size_t>& out) {
+    const std::vector<std::size_t> unbalanced = parallel_gather<std::size_t>(
+      level.size(), [&](std::size_t first, std::size_t last, std::vector<std::size_t>& out) {
         for(std::size_t i = first; i < last; ++i)
           if(octree.is_leaf(level[i])) // else split after it was queued
-            for(std::size_t j = 0; j < no_directions; ++j)
+            for(std::size_t j = 0; j < direction_count; ++j)
               if(too_coarse(neighbour_point(level[i], directions[j])) >= 0)
-                out.push_back(i * no_directions + j);
+                out.push_back(i * direction_count + j);
       });
     for(const std::size_t pair : unbalanced)
     {
-      const std::array<std::int64_t, 3> p = neighbour_point(level[pair / no_directions], directions[pair % no_directions]);
+      const std::array<std::int64_t, 3> p =
+        neighbour_point(level[pair / direction_count], directions[pair % direction_count]);
       for(std::int32_t n = too_coarse(p); n >= 0; n = too_coarse(p))
       {
         const std::int32_t first = octree.split(std::size_t(n));
@@ -344,6 +347,16 @@ struct Refinement
     return is_not_flat(tris, ids, settings.flatness);
   }
 
+  // The triangles among `ids` that overlap `box` (a bbox reject, then the exact test), into `out`.
+  template <class Ids>
+  void overlapping(const Bbox_3& box, const Ids& ids, std::vector<std::uint32_t>& out) const
+  {
+    out.clear();
+    for(std::uint32_t id : ids)
+      if(CGAL::do_overlap(tris[id].bbox, box) && CGAL::do_intersect(tris[id].triangle, box))
+        out.push_back(id);
+  }
+
   // Refines the subtree of `octree`'s cell 0, a leaf whose parent overlaps the triangles `parent_ids`, depth
   // first: the children of a split cell get the next eight cell numbers, then each child's subtree in turn.
   void refine(Bcc_octree& octree, const std::vector<std::uint32_t>& parent_ids) const
@@ -351,12 +364,8 @@ struct Refinement
     // candidates[d]: the triangles overlapping the current cell of depth d
     std::vector<std::vector<std::uint32_t> > candidates(std::size_t(octree.max_depth) + 1);
     const auto visit = [&](std::size_t c, const std::vector<std::uint32_t>& parent) {
-      const Bbox_3 box = octree.cell_bbox(c);
       std::vector<std::uint32_t>& mine = candidates[octree.cells[c].depth];
-      mine.clear();
-      for(std::uint32_t id : parent)
-        if(CGAL::do_overlap(tris[id].bbox, box) && CGAL::do_intersect(tris[id].triangle, box))
-          mine.push_back(id);
+      overlapping(octree.cell_bbox(c), parent, mine);
       octree.cells[c].touches_surface = !mine.empty();
       return should_split(octree, c, mine);
     };
@@ -448,12 +457,8 @@ void build_octree(const TriangleRange& triangles, const Bbox_3& bbox, const Octr
   const Refinement refinement{tris, settings, octree.cube_side / double(octree.finest_per_side())};
   std::vector<std::uint32_t> root_candidates;
   root_candidates.reserve(tris.size());
-  {
-    const Bbox_3 root = octree.cell_bbox(0);
-    for(std::uint32_t i = 0; i < tris.size(); ++i)
-      if(CGAL::do_overlap(tris[i].bbox, root) && CGAL::do_intersect(tris[i].triangle, root))
-        root_candidates.push_back(i);
-  }
+  refinement.overlapping(octree.cell_bbox(0), boost::irange(std::uint32_t(0), std::uint32_t(tris.size())),
+                         root_candidates);
   octree.cells[0].touches_surface = !root_candidates.empty();
   if(refinement.should_split(octree, 0, root_candidates))
   {

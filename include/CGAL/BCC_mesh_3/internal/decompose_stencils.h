@@ -41,8 +41,8 @@ constexpr double steiner_threshold_deg = 10.;
 // rounding, and rounding changes with the input's scale and offset: without a tolerance, scaling the input by
 // 1e-6 changed the decomposition of 1 or 2 of 16,543 tetrahedra. Scaling moves these angles by about 1e-13 degrees;
 // an offset of 1e6 rounds the input at 1e-10 of the box, which by estimate moves them by about 1e-7 degrees at depth
-// 6 (cells of 1/64 of the box): with a tie of 1e-9, 60 of elephant's 103,943 tetrahedra changed, with 1e-5 none. The certificate lowers its bounds by 4 times this (angle_certificate.h,
-// stencil_lower_bounds).
+// 6 (cells of 1/64 of the box): with a tie of 1e-9, 60 of elephant's 103,943 tetrahedra changed, with 1e-5 none.
+// The certificate lowers its bounds by 4 times this (angle_certificate.h, stencil_lower_bounds).
 constexpr double decomposition_tie_deg = 1e-5;
 
 // Whether candidate angle `a` beats the best so far, `best`.
@@ -320,7 +320,8 @@ void decompose_block(const Lattice& lattice, const std::vector<std::int8_t>& sig
       global[stencil::steiner_vertex] = out.steiner_point(d->steiner_point);
     for(int side = 0; side < 2; ++side)
       for(const stencil::Local_tet& t : side == 0 ? *d->decomposition.inside : *d->decomposition.outside)
-        out.tetrahedron({global[t[0]], global[t[1]], global[t[2]], global[t[3]]}, subdomain_of_side(side == 0, domain));
+        out.tetrahedron({global[t[0]], global[t[1]], global[t[2]], global[t[3]]},
+                        subdomain_of_side(side == 0, domain));
   }
 }
 

@@ -83,6 +83,21 @@ std::vector<T> parallel_gather(std::size_t n, const Block& block)
   return all;
 }
 
+// Whether pred(i) holds for every i in [0, n), evaluated in parallel blocks (each block stops at its first
+// failure).
+template <class Predicate>
+bool all_of_parallel(const std::size_t n, const Predicate& pred)
+{
+  const std::size_t blocks = (n + parallel_grain - 1) / parallel_grain;
+  std::vector<char> ok(blocks, 1);
+  parallel_for_blocks(blocks, [&](std::size_t first, std::size_t last) {
+    for(std::size_t b = first; b < last; ++b)
+      for(std::size_t i = b * parallel_grain; i < (std::min)(n, (b + 1) * parallel_grain) && ok[b]; ++i)
+        ok[b] = pred(i);
+  }, 1);
+  return std::find(ok.begin(), ok.end(), 0) == ok.end();
+}
+
 // Sorts values whose order is total (equal values are indistinguishable), so any sort gives the same bytes.
 template <class T>
 void parallel_sort(std::vector<T>& values)

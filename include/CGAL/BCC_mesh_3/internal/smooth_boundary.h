@@ -334,7 +334,8 @@ class Boundary_smoother
     std::vector<std::size_t> triangle_of; // boundary triangle of each non-degenerate Triangle
     reserve_in_huge_pages(triangles, m_triangles.size());
     reserve_in_huge_pages(triangle_of, m_triangles.size());
-    std::vector<std::size_t> index_of = vector_in_huge_pages(m_triangles.size(), std::size_t(-1)); // inverse of triangle_of
+    // inverse of triangle_of
+    std::vector<std::size_t> index_of = vector_in_huge_pages(m_triangles.size(), std::size_t(-1));
     for(std::size_t f = 0; f < m_triangles.size(); ++f)
     {
       const auto& t = m_triangles[f];
@@ -473,7 +474,8 @@ class Boundary_smoother
       return true;
     const Coord3 g = star_min_angle_gradient(v, x, gradient_step * m_mean_edge_length);
     const double gg = dot3(g, g), gs = dot3(g, step);
-    return gg > 0 && gs < -level_step_cos * std::sqrt(gg * dot3(step, step)) && try_step(v, x, near_v, on_input, before, sub3(step, scale3(gs / gg, g)), input, slack);
+    return gg > 0 && gs < -level_step_cos * std::sqrt(gg * dot3(step, step)) &&
+           try_step(v, x, near_v, on_input, before, sub3(step, scale3(gs / gg, g)), input, slack);
   }
 
   // the mean length of the boundary edges (each counted once per triangle side)
