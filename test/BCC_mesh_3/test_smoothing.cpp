@@ -9,6 +9,7 @@
 
 #include <CGAL/make_bcc_mesh_3.h>
 #include <CGAL/BCC_mesh_3/mesh_quality.h>
+#include <CGAL/BCC_mesh_3/internal/smooth_boundary.h>
 #include <CGAL/BCC_mesh_3/internal/validation.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -17,10 +18,14 @@
 
 #include <gtest/gtest.h>
 
+#include "test_soups.h"
+
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
+#include <random>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -133,6 +138,46 @@ INSTANTIATE_TEST_SUITE_P(BCC_smoothing, Smoothing_public_mesh,
 // ---- options and determinism -------------------------------------------------------------------------
 
 Mesh default_surface() { return read_mesh(BCC_DEFAULT_SURFACE); }
+
+// The smoother tells the box hull by the box of the fill: a surface that reaches the hull moves inside the box, and
+// its vertices on the hull stay.
+TEST(BCC_smoothing, vertices_on_the_box_hull_stay)
+{
+  // a slab labelled 1 (centroids below x = 2.5) of a 4^3 Kuhn grid, its interior points jittered so that most stars
+  // are clear of the smallest angle and may move
+  Soup soup = test_soups::kuhn_grid(4, [](double x, double, double) { return x < 2.5 ? 1 : 0; });
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> jitter(-0.05, 0.05);
+  const auto on_box = [](const K::Point_3& p) {
+    for(int i = 0; i < 3; ++i)
+      if(p[i] == 0 || p[i] == 4)
+        return true;
+    return false;
+  };
+  for(K::Point_3& p : soup.points)
+    if(!on_box(p))
+      p = K::Point_3(p.x() + jitter(random), p.y() + jitter(random), p.z() + jitter(random));
+  std::string why;
+  ASSERT_TRUE(BI::is_valid_tetrahedron_soup(soup, &why)) << why;
+  const std::set<std::size_t> boundary = boundary_vertices(soup);
+  ASSERT_TRUE(std::any_of(boundary.begin(), boundary.end(), [&](std::size_t v) { return on_box(soup.points[v]); }))
+    << "the test needs the surface to reach the hull";
+
+  // the plane x = 2.3, larger than the box
+  using Corners = std::array<BI::Coord3, 3>;
+  const std::vector<Corners> plane = {Corners{{{2.3, -10, -10}, {2.3, 10, -10}, {2.3, -10, 10}}},
+                                      Corners{{{2.3, 10, -10}, {2.3, 10, 10}, {2.3, -10, 10}}}};
+  const Soup before = soup;
+  EXPECT_GT(BI::smooth_boundary(soup, plane, 3, 1.), 0u);
+  EXPECT_TRUE(BI::is_valid_tetrahedron_soup(soup, &why)) << why;
+  const std::set<std::size_t> moved = moved_vertices(before, soup);
+  EXPECT_FALSE(moved.empty());
+  for(const std::size_t v : moved)
+  {
+    EXPECT_FALSE(on_box(before.points[v])) << "vertex " << v << " on the box hull moved";
+    EXPECT_TRUE(boundary.count(v) != 0) << "vertex " << v << " off the surface moved";
+  }
+}
 
 TEST(BCC_smoothing, zero_iterations_is_no_smoothing)
 {

@@ -12,6 +12,8 @@
 #include <CGAL/BCC_mesh_3/internal/validation.h>
 #include <CGAL/BCC_mesh_3/mesh_quality.h>
 
+#include "test_soups.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -42,43 +44,8 @@ typedef CGAL::Mesh_complex_3_in_triangulation_3<
 using CGAL::BCC_mesh_3::internal::build_c3t3;
 using CGAL::BCC_mesh_3::internal::is_valid_c3t3;
 using CGAL::BCC_mesh_3::internal::is_valid_tetrahedron_soup;
+using test_soups::kuhn_grid;
 
-// Kuhn grid of nc^3 cubes of size 1 (6 tetrahedra each, the same split in every cube, so it conforms);
-// `label` maps a tetrahedron centroid to its subdomain index.
-Soup kuhn_grid(const int nc, const std::function<int(double, double, double)>& label)
-{
-  Soup s;
-  const int np = nc + 1;
-  auto id = [np](int i, int j, int k) { return std::size_t(i) + std::size_t(np) * (std::size_t(j) + std::size_t(np) * k); };
-  for(int k = 0; k < np; ++k)
-    for(int j = 0; j < np; ++j)
-      for(int i = 0; i < np; ++i)
-        s.points.emplace_back(i, j, k);
-  static const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
-  for(int k = 0; k < nc; ++k)
-    for(int j = 0; j < nc; ++j)
-      for(int i = 0; i < nc; ++i)
-        for(const auto& perm : perms)
-        {
-          int o[3] = {i, j, k};
-          std::array<std::size_t, 4> T;
-          T[0] = id(o[0], o[1], o[2]);
-          for(int step = 0; step < 3; ++step)
-          {
-            ++o[perm[step]];
-            T[step + 1] = id(o[0], o[1], o[2]);
-          }
-          if(CGAL::orientation(s.points[T[0]], s.points[T[1]], s.points[T[2]], s.points[T[3]]) != CGAL::POSITIVE)
-            std::swap(T[2], T[3]);
-          double c[3] = {0, 0, 0};
-          for(std::size_t v : T)
-            for(int d = 0; d < 3; ++d)
-              c[d] += s.points[v][d] / 4;
-          s.tetrahedra.push_back(T);
-          s.subdomain_indices.push_back(label(c[0], c[1], c[2]));
-        }
-  return s;
-}
 
 // 4x4x4 cubes, labelled 1 inside the sphere of radius 1.5 around the center, `outside` elsewhere
 Soup sphere_grid(const int outside)

@@ -67,9 +67,9 @@ enum class Face_matching_error
 // For every face 4t+k, `opposite[4t+k]` is the id of the same triangle in the other tetrahedron that
 // has it, or `no_face` if only one tetrahedron has it. `used[v]` tells whether point v is a vertex of
 // some tetrahedron. On error, `bad_tet` gets a tetrahedron involved in the problem.
-// With `filed`, only the faces with a vertex v with filed[v] are matched (and checked), the others keep
-// `no_face`, and the incidence lists only such vertices: the boundary smoothing needs the faces around the
-// vertices between two subdomains, a small part of the soup.
+// With `filed`, only the faces whose three vertices v have filed[v] are matched (and checked), the others keep
+// `no_face`, and the incidence lists only such vertices: the boundary smoothing needs the faces between two
+// subdomains, a small part of the soup.
 class Face_matching
 {
 public:
@@ -124,7 +124,7 @@ public:
             incident_tets[fill[tets[t][j]]++] = std::uint32_t(t);
     }
 
-    // Each face is filed under its smallest filed vertex. The vertices go in chunks, in parallel; a chunk
+    // Each face is filed under its smallest vertex. The vertices go in chunks, in parallel; a chunk
     // stops at its first error, and the first chunk's is reported, as a loop in vertex order would.
     reserve_in_huge_pages(opposite, 4 * m);
     opposite.assign(4 * m, no_face);
@@ -173,7 +173,7 @@ private:
         for(int j = 0; j < 4; ++j)
           if(j != k && T[j] != v)
             o[n++] = T[j];
-        if((o[0] < v && is_filed(o[0])) || (o[1] < v && is_filed(o[1])))
+        if(o[0] < v || o[1] < v || !is_filed(o[0]) || !is_filed(o[1]))
           continue;
         if(o[1] < o[0])
           std::swap(o[0], o[1]);

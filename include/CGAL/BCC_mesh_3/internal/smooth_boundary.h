@@ -152,9 +152,10 @@ class Boundary_smoother
   using Orientation_3 = typename Kernel::Orientation_3;
   using Triangle = typename Kernel::Triangle_3;
 
+  static constexpr std::size_t no_vertex = std::size_t(-1);
+
   Tetrahedron_soup<Point>& m_soup;
   double m_bound_deg;
-  std::vector<char> m_on_hull;                          // vertices on the box hull
   std::vector<std::array<std::size_t, 3> > m_triangles; // boundary triangles, out of the input's interior
   std::vector<std::size_t> m_vertices;                  // boundary vertices, increasing
   Adjacency m_vertex_triangles, m_vertex_tets, m_triangle_neighbours;
@@ -162,21 +163,20 @@ class Boundary_smoother
   std::vector<std::vector<std::size_t> > m_levels; // m_vertices by level of the sweep (sweep_levels)
   double m_floor;                                  // the smallest angle no star may go below (floor())
   std::vector<Coord3> m_nearest;          // the input's closest point to each vertex at the last iteration
+  std::vector<char> m_moved;              // whether each vertex moved at the last iteration
   std::vector<std::size_t> m_pull_hints;  // the boundary triangle nearest to each input vertex at the last pulls()
 
   // The triangles oriented out of the input's interior,
   // each starting at its smallest vertex, in the order of their sorted vertex triples: the same list whichever
   // side the domain is on (inside, outside and both give the same surface with other labels), so that the
-  // smoothing moves the same vertices the same way. `on_hull` flags the vertices on the box hull, which must
-  // stay (the tetrahedra fill the box).
-  static std::vector<std::array<std::size_t, 3> > boundary_triangles(const Tetrahedron_soup<Point>& soup,
-                                                                    std::vector<char>& on_hull)
+  // smoothing moves the same vertices the same way.
+  static std::vector<std::array<std::size_t, 3> > boundary_triangles(const Tetrahedron_soup<Point>& soup)
   {
     // the larger index is the outside's when the outside is meshed (2 against 1 or 0), else the inside's (1 against 0)
     const bool from_outside = std::find(soup.subdomain_indices.begin(), soup.subdomain_indices.end(),
                                         outside_subdomain_index) != soup.subdomain_indices.end();
     std::vector<std::pair<std::array<std::size_t, 3>, std::array<std::size_t, 3> > > keyed; // (sorted, oriented)
-    for(const Face_id f : soup_boundary_faces(soup, true, &on_hull))
+    for(const Face_id f : soup_boundary_faces(soup, true))
     {
       // the face as its larger-index tetrahedron has it, turned out of the interior
       const std::array<std::size_t, 4>& T = soup.tetrahedra[f / 4];
@@ -253,25 +253,34 @@ class Boundary_smoother
 
   Coord3 position(const std::size_t v) const { return to_coord3(m_soup.points[v]); }
 
+  // min(smallest dihedral angle of tetrahedron t with its vertex v at x, upper), given cos_upper = cos(upper) (see
+  // min_dihedral_angle_deg_capped); -1 if t is not positively oriented. v: a vertex of t, or none to take t as it is.
+  double tet_min_angle(const std::size_t t, const std::size_t v, const Coord3& x, const double upper = 180,
+                       const double cos_upper = -1) const
+  {
+    std::array<Point, 4> p;
+    std::array<Coord3, 4> c;
+    for(int i = 0; i < 4; ++i)
+    {
+      const std::size_t w = m_soup.tetrahedra[t][i];
+      p[i] = (w == v) ? Point(x[0], x[1], x[2]) : m_soup.points[w];
+      c[i] = (w == v) ? x : position(w);
+    }
+    if(Orientation_3()(p[0], p[1], p[2], p[3]) != POSITIVE)
+      return -1;
+    return min_dihedral_angle_deg_capped(c[0], c[1], c[2], c[3], upper, cos_upper);
+  }
+
   // smallest dihedral angle of the tetrahedra around v with v at `x`; -1 if one is not positively oriented.
   // Stops at the first tetrahedron below `enough` (the value returned is then below `enough` too).
   double star_min_angle(const std::size_t v, const Coord3& x, const double enough = -1) const
   {
-    const Point px(x[0], x[1], x[2]);
     double result = 180, cos_result = -1; // cos_result: what min_dihedral_angle_deg_capped needs to skip tetrahedra
     for(const std::size_t* t = m_vertex_tets.begin(v); t != m_vertex_tets.end(v); ++t)
     {
-      std::array<Point, 4> p;
-      std::array<Coord3, 4> c;
-      for(int i = 0; i < 4; ++i)
-      {
-        const std::size_t w = m_soup.tetrahedra[*t][i];
-        p[i] = (w == v) ? px : m_soup.points[w];
-        c[i] = (w == v) ? x : position(w);
-      }
-      if(Orientation_3()(p[0], p[1], p[2], p[3]) != POSITIVE)
+      const double a = tet_min_angle(*t, v, x, result, cos_result);
+      if(a < 0)
         return -1;
-      const double a = min_dihedral_angle_deg_capped(c[0], c[1], c[2], c[3], result, cos_result);
       if(a < result)
       {
         result = a;
@@ -529,36 +538,64 @@ class Boundary_smoother
 
   // The smallest dihedral angle of the tetrahedra around the movable vertices, the only ones a move changes: no
   // star may end below it, so the soup's minimum does not decrease. All of them, whatever their subdomain index,
-  // so that the inside moves the same whichever side the domain is.
+  // so that the inside moves the same whichever side the domain is. Each tetrahedron is measured once.
   double floor() const
   {
-    std::vector<double> star_min(m_vertices.size(), 180.);
-    parallel_for_blocks(m_vertices.size(), [&](std::size_t first, std::size_t last) {
-      for(std::size_t i = first; i < last; ++i)
-        star_min[i] = star_min_angle(m_vertices[i], position(m_vertices[i]));
-    });
-    return star_min.empty() ? 180. : *std::min_element(star_min.begin(), star_min.end());
+    std::vector<char> in_a_star = vector_in_huge_pages<char>(m_soup.tetrahedra.size(), 0);
+    for(const std::size_t v : m_vertices)
+      for(const std::size_t* t = m_vertex_tets.begin(v); t != m_vertex_tets.end(v); ++t)
+        in_a_star[*t] = 1;
+    const std::size_t blocks = (in_a_star.size() + parallel_grain - 1) / parallel_grain;
+    std::vector<double> block_min(blocks, 180.);
+    parallel_for_blocks(blocks, [&](std::size_t first, std::size_t last) {
+      for(std::size_t b = first; b < last; ++b)
+        for(std::size_t t = b * parallel_grain; t < (std::min)(in_a_star.size(), (b + 1) * parallel_grain); ++t)
+          if(in_a_star[t])
+            block_min[b] = (std::min)(block_min[b], tet_min_angle(t, no_vertex, Coord3{0, 0, 0}));
+    }, 1);
+    return block_min.empty() ? 180. : *std::min_element(block_min.begin(), block_min.end());
   }
 
-  // the vertices of `triangles` not on the hull, increasing
-  static std::vector<std::size_t> movable_vertices(const std::vector<std::array<std::size_t, 3> >& triangles,
-                                                   const std::vector<char>& on_hull)
+  // The vertices of `triangles` not on the hull of the fill, which must stay, increasing. The tetrahedra fill the box
+  // of their vertices (is_valid_tetrahedron_soup), so a vertex is on a hull face exactly when it is on that box's
+  // boundary (exact comparisons).
+  static std::vector<std::size_t> movable_vertices(const Tetrahedron_soup<Point>& soup,
+                                                   const std::vector<std::array<std::size_t, 3> >& triangles)
   {
-    std::vector<char> used(on_hull.size(), 0);
+    std::vector<char> used(soup.points.size(), 0);
     for(const auto& t : triangles)
       for(std::size_t v : t)
         used[v] = 1;
     std::vector<std::size_t> result;
+    if(soup.tetrahedra.empty())
+      return result;
+    using FT = typename Kernel::FT;
+    std::array<FT, 3> lo, hi;
+    for(int i = 0; i < 3; ++i)
+      lo[i] = hi[i] = soup.points[soup.tetrahedra[0][0]].cartesian(i);
+    for(const auto& T : soup.tetrahedra)
+      for(const std::size_t v : T)
+        for(int i = 0; i < 3; ++i)
+        {
+          lo[i] = (std::min)(lo[i], soup.points[v].cartesian(i));
+          hi[i] = (std::max)(hi[i], soup.points[v].cartesian(i));
+        }
+    const auto on_hull = [&](const Point& p) {
+      for(int i = 0; i < 3; ++i)
+        if(p.cartesian(i) == lo[i] || p.cartesian(i) == hi[i])
+          return true;
+      return false;
+    };
     for(std::size_t v = 0; v < used.size(); ++v)
-      if(used[v] && !on_hull[v])
+      if(used[v] && !on_hull(soup.points[v]))
         result.push_back(v);
     return result;
   }
 
 public:
   Boundary_smoother(Tetrahedron_soup<Point>& soup, const double bound_deg)
-    : m_soup(soup), m_bound_deg(bound_deg), m_triangles(boundary_triangles(soup, m_on_hull)),
-      m_vertices(movable_vertices(m_triangles, m_on_hull)),
+    : m_soup(soup), m_bound_deg(bound_deg), m_triangles(boundary_triangles(soup)),
+      m_vertices(movable_vertices(soup, m_triangles)),
       m_vertex_triangles(vertex_triangles(soup.points.size(), m_triangles)),
       m_vertex_tets(vertex_tets(soup, m_vertex_triangles)),
       m_triangle_neighbours(triangle_neighbours(m_triangles, m_vertex_triangles)),
@@ -578,7 +615,10 @@ public:
       for(std::size_t i = first; i < last; ++i)
       {
         const std::size_t v = m_vertices[i];
-        nearest[v] = m_nearest.empty() ? input.closest_point(position(v)) : input.closest_point(position(v), m_nearest[v]);
+        if(m_nearest.empty())
+          nearest[v] = input.closest_point(position(v));
+        else // a vertex that did not move keeps its closest point
+          nearest[v] = m_moved[v] ? input.closest_point(position(v), m_nearest[v]) : m_nearest[v];
         distance[i] = norm3(sub3(position(v), nearest[v]));
       }
     }, 256);
@@ -586,7 +626,7 @@ public:
     const double slack = distance_slack * farthest;
     std::vector<char> has_pull;
     const std::vector<Coord3> pull = pulls(input.vertices(), attraction_distance * m_mean_edge_length, has_pull);
-    std::vector<char> moved = vector_in_huge_pages<char>(m_soup.points.size(), 0);
+    m_moved = vector_in_huge_pages<char>(m_soup.points.size(), 0);
     for(const std::vector<std::size_t>& level : m_levels)
       parallel_for_blocks(level.size(), [&](std::size_t first, std::size_t last) {
         for(std::size_t i = first; i < last; ++i)
@@ -595,12 +635,12 @@ public:
           // a pull's target is off the input: near_v stands in for the other input point
           const Coord3 target =
             has_pull[v] ? add3(position(v), pull[v]) : input.closest_point(normal_fit(v, normals), nearest[v]);
-          moved[v] = move(v, nearest[v], has_pull[v] ? nearest[v] : target, target, input,
+          m_moved[v] = move(v, nearest[v], has_pull[v] ? nearest[v] : target, target, input,
                           has_pull[v] ? pull_slack * norm3(pull[v]) : slack);
         }
       }, 8);
     m_nearest = std::move(nearest);
-    return std::size_t(std::count(moved.begin(), moved.end(), 1));
+    return std::size_t(std::count(m_moved.begin(), m_moved.end(), 1));
   }
 };
 

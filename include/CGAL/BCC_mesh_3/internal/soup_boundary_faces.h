@@ -38,38 +38,25 @@ std::vector<char> interface_vertices(const Tetrahedron_soup<Point_3>& soup)
 }
 
 // Boundary facets of a soup, as (tetrahedron, face) ids 4t+k, taken from the tetrahedron with the
-// larger label (so from a measured one). With `interior_only`, facets on the box hull are left out.
-// Empty if the faces cannot be matched (an invalid soup). With `hull_vertices`, also flags the vertices of
-// the faces that have no tetrahedron on their other side (the box hull); with `interior_only`, only those
-// of them that are on a facet between two subdomains. `interior_only` matches only the faces around such
-// vertices (interface_vertices), which is most of the speed of the boundary smoothing's set-up.
+// larger label (so from a measured one). With `interior_only`, facets on the box hull are left out, and only the
+// faces whose vertices are all interface_vertices are matched, which is most of the speed of the boundary
+// smoothing's set-up. Empty if the faces cannot be matched (an invalid soup).
 template <class Point_3>
-std::vector<Face_id> soup_boundary_faces(const Tetrahedron_soup<Point_3>& soup, const bool interior_only,
-                                         std::vector<char>* hull_vertices = nullptr)
+std::vector<Face_id> soup_boundary_faces(const Tetrahedron_soup<Point_3>& soup, const bool interior_only)
 {
   std::vector<Face_id> result;
   if(soup.subdomain_indices.size() != soup.tetrahedra.size())
     return result;
   const std::vector<char> interface = interior_only ? interface_vertices(soup) : std::vector<char>();
-  const auto is_filed = [&](const std::size_t v) { return interface.empty() || interface[v]; };
   Face_matching matching;
   std::size_t bad_tet;
   if(matching.run(soup.points.size(), soup.tetrahedra, bad_tet, interior_only ? &interface : nullptr) !=
      Face_matching_error::NONE)
     return result;
   const std::vector<int>& label = soup.subdomain_indices;
-  if(hull_vertices)
-    hull_vertices->assign(soup.points.size(), 0);
   for(Face_id f = 0; f < matching.opposite.size(); ++f)
   {
     const Face_id g = matching.opposite[f];
-    if(g == no_face && hull_vertices)
-      for(int i = 0; i < 3; ++i)
-      {
-        const std::size_t v = soup.tetrahedra[f / 4][std::size_t(outward_face_vertices[f % 4][i])];
-        if(is_filed(v))
-          (*hull_vertices)[v] = 1;
-      }
     if(g == no_face && interior_only)
       continue;
     const int a = label[f / 4];
