@@ -96,14 +96,19 @@ constexpr double min_angle_cosine_margin = 1e-12;
 // min(min_dihedral_angle_deg(p0, p1, p2, p3), upper), to the bit, given cos_upper = cos(upper) (rounded any way:
 // the margin covers it). The smallest angle has the largest cosine, so atan2 (the bulk of the cost) runs only for
 // the edges whose cosine is within the margin of the largest, and not at all when even the largest is below
-// cos(upper) by the margin: the tetrahedron's angles are then all larger than `upper`.
+// cos(upper) by the margin: the tetrahedron's angles are then all larger than `upper`. When the result is below
+// `upper`, `*cos_result` (if given) gets its cosine as computed here, good for the next call's cos_upper.
 template <class Coord3>
 double min_dihedral_angle_deg_capped(const Coord3& p0, const Coord3& p1, const Coord3& p2, const Coord3& p3,
-                                     double upper, double cos_upper)
+                                     double upper, double cos_upper, double* cos_result = nullptr)
 {
   const Tet_normals<double> t = tet_normals<double>(p0, p1, p2, p3);
   if(!(t.six_volume > 0))
+  {
+    if(cos_result && upper > 0)
+      *cos_result = 1;
     return (std::min)(0., upper);
+  }
   std::array<double, 4> length;
   for(int k = 0; k < 4; ++k)
     length[k] = std::sqrt(vector_dot(t.n[k], t.n[k]));
@@ -120,7 +125,15 @@ double min_dihedral_angle_deg_capped(const Coord3& p0, const Coord3& p1, const C
   double smallest = upper;
   for(int e = 0; e < 6; ++e)
     if(cosine[e] >= largest - min_angle_cosine_margin)
-      smallest = (std::min)(smallest, edge_dihedral_angle_deg(t, e));
+    {
+      const double a = edge_dihedral_angle_deg(t, e);
+      if(a < smallest)
+      {
+        smallest = a;
+        if(cos_result)
+          *cos_result = cosine[e];
+      }
+    }
   return smallest;
 }
 

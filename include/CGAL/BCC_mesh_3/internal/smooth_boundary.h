@@ -253,39 +253,36 @@ class Boundary_smoother
 
   Coord3 position(const std::size_t v) const { return to_coord3(m_soup.points[v]); }
 
-  // min(smallest dihedral angle of tetrahedron t with its vertex v at x, upper), given cos_upper = cos(upper) (see
-  // min_dihedral_angle_deg_capped); -1 if t is not positively oriented. v: a vertex of t, or none to take t as it is.
-  double tet_min_angle(const std::size_t t, const std::size_t v, const Coord3& x, const double upper = 180,
-                       const double cos_upper = -1) const
+  // min(smallest dihedral angle of tetrahedron t with its vertex v at x = px, upper), given cos_upper = cos(upper),
+  // and its cosine in `cos_result` when below `upper` (see min_dihedral_angle_deg_capped); -1 if t is not positively
+  // oriented. v: a vertex of t, or none to take t as it is.
+  double tet_min_angle(const std::size_t t, const std::size_t v, const Coord3& x, const Point& px,
+                       const double upper = 180, const double cos_upper = -1, double* cos_result = nullptr) const
   {
     std::array<Point, 4> p;
     std::array<Coord3, 4> c;
     for(int i = 0; i < 4; ++i)
     {
       const std::size_t w = m_soup.tetrahedra[t][i];
-      p[i] = (w == v) ? Point(x[0], x[1], x[2]) : m_soup.points[w];
+      p[i] = (w == v) ? px : m_soup.points[w];
       c[i] = (w == v) ? x : position(w);
     }
     if(Orientation_3()(p[0], p[1], p[2], p[3]) != POSITIVE)
       return -1;
-    return min_dihedral_angle_deg_capped(c[0], c[1], c[2], c[3], upper, cos_upper);
+    return min_dihedral_angle_deg_capped(c[0], c[1], c[2], c[3], upper, cos_upper, cos_result);
   }
 
   // smallest dihedral angle of the tetrahedra around v with v at `x`; -1 if one is not positively oriented.
   // Stops at the first tetrahedron below `enough` (the value returned is then below `enough` too).
   double star_min_angle(const std::size_t v, const Coord3& x, const double enough = -1) const
   {
+    const Point px(x[0], x[1], x[2]);
     double result = 180, cos_result = -1; // cos_result: what min_dihedral_angle_deg_capped needs to skip tetrahedra
     for(const std::size_t* t = m_vertex_tets.begin(v); t != m_vertex_tets.end(v); ++t)
     {
-      const double a = tet_min_angle(*t, v, x, result, cos_result);
-      if(a < 0)
+      result = tet_min_angle(*t, v, x, px, result, cos_result, &cos_result);
+      if(result < 0)
         return -1;
-      if(a < result)
-      {
-        result = a;
-        cos_result = std::cos(result * (3.14159265358979323846 / 180.));
-      }
       if(result < enough)
         return result;
     }
@@ -551,7 +548,7 @@ class Boundary_smoother
       for(std::size_t b = first; b < last; ++b)
         for(std::size_t t = b * parallel_grain; t < (std::min)(in_a_star.size(), (b + 1) * parallel_grain); ++t)
           if(in_a_star[t])
-            block_min[b] = (std::min)(block_min[b], tet_min_angle(t, no_vertex, Coord3{0, 0, 0}));
+            block_min[b] = (std::min)(block_min[b], tet_min_angle(t, no_vertex, Coord3{0, 0, 0}, Point()));
     }, 1);
     return block_min.empty() ? 180. : *std::min_element(block_min.begin(), block_min.end());
   }

@@ -46,11 +46,10 @@ public:
   Triangle_mesh_oracle(const TriangleMesh& tm, VertexPointMap vpm, const GeomTraits& gt)
     : m_tm(tm), m_vpm(vpm), m_gt(gt), m_tree(faces(tm).first, faces(tm).second, tm, vpm)
   {
-    m_tree.accelerate_distance_queries();
+    // no distance queries here (rays and segments only): the tree's search tree for them would be wasted
+    m_tree.do_not_accelerate_distance_queries();
     m_side = std::make_unique<Side>(m_tree, m_gt);
   }
-
-  const Tree& tree() const { return m_tree; }
 
   // POSITIVE inside, NEGATIVE outside, ZERO on the surface.
   Sign sign(const Coord3& p) const
