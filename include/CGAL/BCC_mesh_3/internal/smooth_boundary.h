@@ -542,15 +542,16 @@ class Boundary_smoother
     for(const std::size_t v : m_vertices)
       for(const std::size_t* t = m_vertex_tets.begin(v); t != m_vertex_tets.end(v); ++t)
         in_a_star[*t] = 1;
-    const std::size_t blocks = (in_a_star.size() + parallel_grain - 1) / parallel_grain;
-    std::vector<double> block_min(blocks, 180.);
-    parallel_for_blocks(blocks, [&](std::size_t first, std::size_t last) {
-      for(std::size_t b = first; b < last; ++b)
-        for(std::size_t t = b * parallel_grain; t < (std::min)(in_a_star.size(), (b + 1) * parallel_grain); ++t)
-          if(in_a_star[t])
-            block_min[b] = (std::min)(block_min[b], tet_min_angle(t, no_vertex, Coord3{0, 0, 0}, Point()));
-    }, 1);
-    return block_min.empty() ? 180. : *std::min_element(block_min.begin(), block_min.end());
+    std::vector<std::size_t> star_tets;
+    for(std::size_t t = 0; t < in_a_star.size(); ++t)
+      if(in_a_star[t])
+        star_tets.push_back(t);
+    std::vector<double> angle(star_tets.size());
+    parallel_for_blocks(star_tets.size(), [&](std::size_t first, std::size_t last) {
+      for(std::size_t i = first; i < last; ++i)
+        angle[i] = tet_min_angle(star_tets[i], no_vertex, Coord3{0, 0, 0}, Point());
+    });
+    return angle.empty() ? 180. : *std::min_element(angle.begin(), angle.end());
   }
 
   // The vertices of `triangles` not on the hull of the fill, which must stay, increasing. The tetrahedra fill the box
@@ -566,20 +567,10 @@ class Boundary_smoother
     std::vector<std::size_t> result;
     if(soup.tetrahedra.empty())
       return result;
-    using FT = typename Kernel::FT;
-    std::array<FT, 3> lo, hi;
-    for(int i = 0; i < 3; ++i)
-      lo[i] = hi[i] = soup.points[soup.tetrahedra[0][0]].cartesian(i);
-    for(const auto& T : soup.tetrahedra)
-      for(const std::size_t v : T)
-        for(int i = 0; i < 3; ++i)
-        {
-          lo[i] = (std::min)(lo[i], soup.points[v].cartesian(i));
-          hi[i] = (std::max)(hi[i], soup.points[v].cartesian(i));
-        }
+    const auto box = fill_box(soup);
     const auto on_hull = [&](const Point& p) {
       for(int i = 0; i < 3; ++i)
-        if(p.cartesian(i) == lo[i] || p.cartesian(i) == hi[i])
+        if(p[i] == box[0][i] || p[i] == box[1][i])
           return true;
       return false;
     };

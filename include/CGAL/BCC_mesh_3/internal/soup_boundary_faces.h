@@ -6,18 +6,40 @@
 #ifndef CGAL_BCC_MESH_3_INTERNAL_SOUP_BOUNDARY_FACES_H
 #define CGAL_BCC_MESH_3_INTERNAL_SOUP_BOUNDARY_FACES_H
 
-// The faces of a tetrahedron soup between different subdomain indices: what the quality report
-// measures and what the boundary smoothing moves.
+// The faces of a tetrahedron soup between different subdomain indices, what the quality report
+// measures and what the boundary smoothing moves, and the box the soup fills.
 
 #include <CGAL/BCC_mesh_3/Tetrahedron_soup.h>
 #include <CGAL/BCC_mesh_3/internal/build_c3t3.h>
 
+#include <CGAL/Kernel_traits.h>
+
+#include <algorithm>
+#include <array>
 #include <cstddef>
 #include <vector>
 
 namespace CGAL {
 namespace BCC_mesh_3 {
 namespace internal {
+
+// The lowest and highest coordinates, exact, of the points the tetrahedra use: the box a valid soup fills
+// (is_valid_tetrahedron_soup). Precondition: at least one tetrahedron.
+template <class Point_3>
+std::array<std::array<typename Kernel_traits<Point_3>::Kernel::FT, 3>, 2> fill_box(const Tetrahedron_soup<Point_3>& soup)
+{
+  const Point_3& first = soup.points[soup.tetrahedra.front()[0]];
+  std::array<std::array<typename Kernel_traits<Point_3>::Kernel::FT, 3>, 2> box{{{first[0], first[1], first[2]},
+                                                                                 {first[0], first[1], first[2]}}};
+  for(const auto& T : soup.tetrahedra)
+    for(const std::size_t v : T)
+      for(int i = 0; i < 3; ++i)
+      {
+        box[0][i] = (std::min)(box[0][i], soup.points[v][i]);
+        box[1][i] = (std::max)(box[1][i], soup.points[v][i]);
+      }
+  return box;
+}
 
 // The vertices of tetrahedra of two or more subdomain indices: those of the faces between two subdomains.
 template <class Point_3>

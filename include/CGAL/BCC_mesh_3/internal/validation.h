@@ -11,6 +11,7 @@
 
 #include <CGAL/BCC_mesh_3/Tetrahedron_soup.h>
 #include <CGAL/BCC_mesh_3/internal/build_c3t3.h>
+#include <CGAL/BCC_mesh_3/internal/soup_boundary_faces.h>
 
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/assertions.h>
@@ -159,20 +160,9 @@ bool is_valid_tetrahedron_soup(const Tetrahedron_soup<Point_3>& soup, std::strin
 
   // bounding box of the used points (exact), volumes (double)
   typedef typename K::FT FT;
-  std::array<FT, 3> lo, hi;
-  bool first = true;
-  for(std::size_t v = 0; v < n; ++v)
-  {
-    if(!matching.is_used(v))
-      continue;
-    const Point_3& p = soup.points[v];
-    for(int i = 0; i < 3; ++i)
-    {
-      if(first || p[i] < lo[i]) lo[i] = p[i];
-      if(first || hi[i] < p[i]) hi[i] = p[i];
-    }
-    first = false;
-  }
+  const std::array<std::array<FT, 3>, 2> box_corners = fill_box(soup);
+  const std::array<FT, 3>& lo = box_corners[0];
+  const std::array<FT, 3>& hi = box_corners[1];
   double sum = 0;
   for(const std::array<std::size_t, 4>& T : tets)
   {
