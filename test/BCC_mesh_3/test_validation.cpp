@@ -182,6 +182,84 @@ TEST(DihedralAngles, MinimumIsTheSmallestOfTheSixToTheBit)
   EXPECT_GT(valid, tets.size() / 3);
 }
 
+// The smoothing's projected steps follow these gradients: each must match central differences of the angle, for
+// every edge and every corner, on well-shaped and on flat tetrahedra.
+TEST(DihedralAngles, GradientMatchesCentralDifferences)
+{
+  namespace I = CGAL::BCC_mesh_3::internal;
+  std::mt19937_64 random(20261213);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::size_t checked = 0;
+  for(int n = 0; n < 2000; ++n)
+  {
+    std::array<I::Coord3, 4> p;
+    for(auto& q : p)
+      q = {unit(random), unit(random), unit(random)};
+    const I::Tet_normals<double> t = I::tet_normals<double>(p[0], p[1], p[2], p[3]);
+    const std::array<double, 6> a = I::dihedral_angles_deg(p[0], p[1], p[2], p[3]);
+    if(!(t.six_volume > 0.05) || *std::min_element(a.begin(), a.end()) < 5) // differences need room to be accurate
+      continue;
+    const double h = 1e-6;
+    for(int e = 0; e < 6; ++e)
+      for(int corner = 0; corner < 4; ++corner)
+      {
+        const I::Coord3 g = I::edge_dihedral_angle_gradient_deg(p, t, e, corner);
+        for(std::size_t i = 0; i < 3; ++i)
+        {
+          std::array<I::Coord3, 4> plus = p, minus = p;
+          plus[std::size_t(corner)][i] += h;
+          minus[std::size_t(corner)][i] -= h;
+          const double difference = (I::dihedral_angles_deg(plus[0], plus[1], plus[2], plus[3])[std::size_t(e)] -
+                                     I::dihedral_angles_deg(minus[0], minus[1], minus[2], minus[3])[std::size_t(e)]) /
+                                    (2 * h);
+          ASSERT_NEAR(g[i], difference, 1e-4 * (1 + std::abs(difference))) << "edge " << e << " corner " << corner;
+        }
+      }
+    ++checked;
+  }
+  EXPECT_GT(checked, 100u);
+  // a regular tetrahedron: moving a corner off an edge along the outward normal of their face opens the angle at
+  // the rate 1 / height of that corner in the face, in radians
+  const std::array<I::Coord3, 4> r = {{{1, 1, 1}, {-1, 1, -1}, {1, -1, -1}, {-1, -1, 1}}};
+  const I::Tet_normals<double> t = I::tet_normals<double>(r[0], r[1], r[2], r[3]);
+  ASSERT_GT(t.six_volume, 0);
+  const I::Coord3 g = I::edge_dihedral_angle_gradient_deg(r, t, 0, 2); // edge 01, corner 2 (face 012)
+  const double height = std::sqrt(8.) * std::sqrt(3.) / 2;            // edge sqrt(8)
+  EXPECT_NEAR(std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]), 180 / CGAL_PI / height, 1e-9);
+  EXPECT_GT(g[0] * (r[2][0] - r[3][0]) + g[1] * (r[2][1] - r[3][1]) + g[2] * (r[2][2] - r[3][2]), 0);
+}
+
+// for_each_dihedral_angle_up_to must report exactly the edges whose angle (as measured) is at most the limit.
+TEST(DihedralAngles, AnglesUpToALimitAreExactlyThoseAtMostIt)
+{
+  namespace I = CGAL::BCC_mesh_3::internal;
+  std::mt19937_64 random(20261214);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::size_t reported = 0;
+  for(int n = 0; n < 5000; ++n)
+  {
+    std::array<I::Coord3, 4> p;
+    for(auto& q : p)
+      q = {unit(random), unit(random), unit(random)};
+    const I::Tet_normals<double> t = I::tet_normals<double>(p[0], p[1], p[2], p[3]);
+    if(!(t.six_volume > 0))
+      continue;
+    const std::array<double, 6> a = I::dihedral_angles_deg(p[0], p[1], p[2], p[3]);
+    for(const double limit : {a[std::size_t(n % 6)], std::nextafter(a[std::size_t(n % 6)], 0.), 45., 90., 180.})
+    {
+      std::array<bool, 6> seen{};
+      I::for_each_dihedral_angle_up_to(t, limit, std::cos(limit * CGAL_PI / 180), [&](const int e, const double angle) {
+        seen[std::size_t(e)] = true;
+        EXPECT_EQ(angle, a[std::size_t(e)]);
+        ++reported;
+      });
+      for(std::size_t e = 0; e < 6; ++e)
+        ASSERT_EQ(seen[e], a[e] <= limit) << "edge " << e << " angle " << a[e] << " limit " << limit;
+    }
+  }
+  EXPECT_GT(reported, 10000u);
+}
+
 TEST(BuildC3t3, KuhnCubeOneTetrahedronLabelled)
 {
   Soup soup = kuhn_grid(1, [](double, double, double) { return 0; });

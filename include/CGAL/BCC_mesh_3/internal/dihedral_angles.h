@@ -93,6 +93,21 @@ std::array<double, 6> dihedral_angles_deg(const Coord3& p0, const Coord3& p1,
 // largest by more than this has an angle larger than the smallest by more than any rounding of atan2.
 constexpr double min_angle_cosine_margin = 1e-12;
 
+// The cosines of the six dihedral angles of a tetrahedron of positive volume, in the order of tet_edge_ends.
+inline std::array<double, 6> edge_dihedral_cosines(const Tet_normals<double>& t)
+{
+  std::array<double, 4> length;
+  for(int k = 0; k < 4; ++k)
+    length[k] = std::sqrt(vector_dot(t.n[k], t.n[k]));
+  std::array<double, 6> cosine;
+  for(int e = 0; e < 6; ++e)
+  {
+    const int k = tet_edge_faces[e][0], l = tet_edge_faces[e][1];
+    cosine[e] = -face_normal_sign[k] * face_normal_sign[l] * vector_dot(t.n[k], t.n[l]) / (length[k] * length[l]);
+  }
+  return cosine;
+}
+
 // min(min_dihedral_angle_deg(p0, p1, p2, p3), upper), to the bit, given cos_upper = cos(upper) (rounded any way:
 // the margin covers it). The smallest angle has the largest cosine, so atan2 (the bulk of the cost) runs only for
 // the edges whose cosine is within the margin of the largest, and not at all when even the largest is below
@@ -109,17 +124,8 @@ double min_dihedral_angle_deg_capped(const Coord3& p0, const Coord3& p1, const C
       *cos_result = 1;
     return (std::min)(0., upper);
   }
-  std::array<double, 4> length;
-  for(int k = 0; k < 4; ++k)
-    length[k] = std::sqrt(vector_dot(t.n[k], t.n[k]));
-  std::array<double, 6> cosine;
-  double largest = -2;
-  for(int e = 0; e < 6; ++e)
-  {
-    const int k = tet_edge_faces[e][0], l = tet_edge_faces[e][1];
-    cosine[e] = -face_normal_sign[k] * face_normal_sign[l] * vector_dot(t.n[k], t.n[l]) / (length[k] * length[l]);
-    largest = (std::max)(largest, cosine[e]);
-  }
+  const std::array<double, 6> cosine = edge_dihedral_cosines(t);
+  const double largest = *std::max_element(cosine.begin(), cosine.end());
   if(largest < cos_upper - min_angle_cosine_margin)
     return upper;
   double smallest = upper;
@@ -135,6 +141,60 @@ double min_dihedral_angle_deg_capped(const Coord3& p0, const Coord3& p1, const C
       }
     }
   return smallest;
+}
+
+// Calls f(e, angle) for each edge e of a tetrahedron of positive volume (normals t) whose dihedral angle, as
+// edge_dihedral_angle_deg measures it, is at most `upper`, given cos_upper = cos(upper) rounded any way: atan2 runs
+// only for the edges whose cosine is not below cos_upper by more than the margin.
+template <class F>
+void for_each_dihedral_angle_up_to(const Tet_normals<double>& t, double upper, double cos_upper, F f)
+{
+  const std::array<double, 6> cosine = edge_dihedral_cosines(t);
+  for(int e = 0; e < 6; ++e)
+    if(cosine[e] >= cos_upper - min_angle_cosine_margin)
+    {
+      const double a = edge_dihedral_angle_deg(t, e);
+      if(a <= upper)
+        f(e, a);
+    }
+}
+
+// The gradient (degrees per unit length) of the dihedral angle at edge e = ab of the tetrahedron p (positive volume,
+// normals t) with respect to the position of its corner i. Let c and d be the other corners. Moving c along the
+// outward unit normal of face abc turns that face about ab away from d, at the rate 1 / (distance of c from line ab),
+// so g_c = n_abc / h_c, and likewise g_d. Translations and rotations about ab leave the angle as it is, which gives
+// the edge's corners: g_a = -(1 - s_c) g_c - (1 - s_d) g_d and g_b = -s_c g_c - s_d g_d, with s_c the parameter of
+// c's projection onto ab (0 at a, 1 at b).
+template <class Coord3>
+std::array<double, 3> edge_dihedral_angle_gradient_deg(const std::array<Coord3, 4>& p, const Tet_normals<double>& t,
+                                                       const int e, const int i)
+{
+  using V = std::array<double, 3>;
+  const auto sub = [](const Coord3& u, const Coord3& w) -> V {
+    return {double(u[0]) - double(w[0]), double(u[1]) - double(w[1]), double(u[2]) - double(w[2])};
+  };
+  const int a = tet_edge_ends[e][0], b = tet_edge_ends[e][1];
+  // face l (opposite corner l) holds a, b and corner k, and the other way round
+  const int k = tet_edge_faces[e][0], l = tet_edge_faces[e][1];
+  const V ab = sub(p[b], p[a]);
+  const double ab2 = vector_dot(ab, ab), ab_length = std::sqrt(ab2);
+  const auto rate = [&](const int face) -> V { // g of the corner off ab in `face`: outward normal / height
+    const double s = face_normal_sign[face] * ab_length / vector_dot(t.n[face], t.n[face]);
+    return {s * t.n[face][0], s * t.n[face][1], s * t.n[face][2]};
+  };
+  const V g_k = rate(l), g_l = rate(k);
+  const double s_k = vector_dot(sub(p[k], p[a]), ab) / ab2, s_l = vector_dot(sub(p[l], p[a]), ab) / ab2;
+  const auto combine = [&](const double u, const double w) -> V {
+    const double r = 180. / 3.14159265358979323846;
+    return {r * (u * g_k[0] + w * g_l[0]), r * (u * g_k[1] + w * g_l[1]), r * (u * g_k[2] + w * g_l[2])};
+  };
+  if(i == k)
+    return combine(1, 0);
+  if(i == l)
+    return combine(0, 1);
+  if(i == a)
+    return combine(s_k - 1, s_l - 1);
+  return combine(-s_k, -s_l);
 }
 
 // The minimum of dihedral_angles_deg, to the bit.

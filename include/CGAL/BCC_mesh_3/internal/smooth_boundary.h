@@ -20,7 +20,7 @@
 //      from the mesh (a missed feature), x + (q - c) with c that nearest point;
 //   3. moves the vertex toward its target by the whole step, or 1/2, 1/4, 1/8 of it, and if none is
 //      accepted, by the step's projection onto the directions along which the smallest dihedral angle
-//      around the vertex does not decrease (numerical gradient), again halving. A move is accepted only if
+//      around the vertex does not decrease (star_min_angle_gradient), again halving. A move is accepted only if
 //      every tetrahedron around the vertex (all of the soup's, subdomain 0 included: the C3T3 needs them)
 //      stays positively oriented (exact predicate), the smallest dihedral angle among them does not
 //      decrease and stays at or above the certified bound, and the vertex does not end farther from the
@@ -66,8 +66,6 @@ constexpr double smoothing_normal_threshold = 0.5;
 // An input vertex farther than this times the mean boundary edge length from the mesh surface (a feature
 // the lattice missed) pulls the corners of the nearest mesh triangle toward it instead of the normal fit.
 constexpr double attraction_distance = 0.25;
-// Step of the numerical gradient of the smallest angle around a vertex, times the mean boundary edge length.
-constexpr double gradient_step = 1e-4;
 // A vertex closer to its target than this times the mean boundary edge length stays (it has converged).
 constexpr double negligible_step = 1e-3;
 // A move may leave a vertex farther from the input than it was, up to this times the largest distance of
@@ -88,6 +86,9 @@ constexpr double pull_tie = 1e-5;
 // offset of 1e6 rounds the input at 1e-10 of the box, and after two iterations the angles of elephant's stars differ
 // by up to 4e-7 degrees. A tie is 250 times that. doc/BCC_mesh_3/decisions.md, "Ties in the smoothing".
 constexpr double angle_tie_deg = 1e-4;
+// A coordinate of the gradient of a star's smallest angle below this many degrees per mean boundary edge length
+// counts as 0: about 1% of the rates of a star's angles, which are tens of degrees per edge length.
+constexpr double gradient_tie_deg = 0.5;
 // A step whose direction is within this cosine of perpendicular to the gradient of the star's smallest angle has no
 // downhill part to remove: converging vertices end with steps tangent to that angle's level set, a cosine of 0.
 constexpr double level_step_cos = 1e-3;
@@ -421,18 +422,45 @@ class Boundary_smoother
     return result;
   }
 
-  // the gradient of star_min_angle at x (central differences with step h; a tie gives 0)
-  Coord3 star_min_angle_gradient(const std::size_t v, const Coord3& x, const double h) const
+  // The gradient (degrees per unit length) of star_min_angle at v's position x, where it is `smallest`: the limit of
+  // central differences as their step goes to 0, that is per coordinate the mean of the smallest and the largest
+  // partial derivative among the angles of the star within angle_tie_deg of `smallest`. A coordinate below
+  // gradient_tie_deg per mean boundary edge length counts as 0: at a symmetric maximum the derivatives cancel, and
+  // rounding would pick the sign.
+  Coord3 star_min_angle_gradient(const std::size_t v, const Coord3& x, const double smallest) const
   {
-    Coord3 g;
-    for(int i = 0; i < 3; ++i)
+    constexpr double infinity = std::numeric_limits<double>::infinity();
+    Coord3 lowest{infinity, infinity, infinity}, highest{-infinity, -infinity, -infinity};
+    const double upper = smallest + angle_tie_deg;
+    const double cos_upper = std::cos(upper * (3.14159265358979323846 / 180.));
+    for(const std::size_t* t = m_vertex_tets.begin(v); t != m_vertex_tets.end(v); ++t)
     {
-      Coord3 plus = x, minus = x;
-      plus[std::size_t(i)] += h;
-      minus[std::size_t(i)] -= h;
-      const double rise = star_min_angle(v, plus) - star_min_angle(v, minus);
-      g[std::size_t(i)] = (std::abs(rise) <= angle_tie_deg) ? 0. : rise / (2 * h);
+      std::array<Coord3, 4> c;
+      int corner = 0;
+      for(int i = 0; i < 4; ++i)
+      {
+        const std::size_t w = m_soup.tetrahedra[*t][std::size_t(i)];
+        c[std::size_t(i)] = (w == v) ? x : position(w);
+        if(w == v)
+          corner = i;
+      }
+      const Tet_normals<double> normals = tet_normals<double>(c[0], c[1], c[2], c[3]);
+      for_each_dihedral_angle_up_to(normals, upper, cos_upper, [&](const int e, double) {
+        const Coord3 g = edge_dihedral_angle_gradient_deg(c, normals, e, corner);
+        for(std::size_t i = 0; i < 3; ++i)
+        {
+          lowest[i] = (std::min)(lowest[i], g[i]);
+          highest[i] = (std::max)(highest[i], g[i]);
+        }
+      });
     }
+    Coord3 g{0, 0, 0};
+    for(std::size_t i = 0; i < 3; ++i)
+      if(lowest[i] <= highest[i])
+      {
+        const double mean = 0.5 * (lowest[i] + highest[i]);
+        g[i] = (std::abs(mean) * m_mean_edge_length <= gradient_tie_deg) ? 0. : mean;
+      }
     return g;
   }
 
@@ -478,7 +506,7 @@ class Boundary_smoother
     const double before = star_min_angle(v, x);
     if(try_step(v, x, near_v, on_input, before, step, input, slack))
       return true;
-    const Coord3 g = star_min_angle_gradient(v, x, gradient_step * m_mean_edge_length);
+    const Coord3 g = star_min_angle_gradient(v, x, before);
     const double gg = dot3(g, g), gs = dot3(g, step);
     return gg > 0 && gs < -level_step_cos * std::sqrt(gg * dot3(step, step)) &&
            try_step(v, x, near_v, on_input, before, sub3(step, scale3(gs / gg, g)), input, slack);
