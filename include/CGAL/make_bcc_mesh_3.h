@@ -14,6 +14,7 @@
 #include <CGAL/BCC_mesh_3/internal/certified_bounds.h>
 #include <CGAL/BCC_mesh_3/internal/local_frame.h>
 #include <CGAL/BCC_mesh_3/internal/oracles/Triangle_mesh_oracle.h>
+#include <CGAL/BCC_mesh_3/internal/polygon_soup_is_mesh.h>
 #include <CGAL/BCC_mesh_3/internal/smooth_boundary.h>
 #include <CGAL/BCC_mesh_3/internal/oracles/Winding_number_oracle.h>
 
@@ -96,13 +97,11 @@ void run_mesher(const Oracle& oracle, const Bbox_3& bbox, const std::vector<std:
   BCC_mesher_3<Oracle> mesher(oracle, settings);
   Real_timer smoothing_timer;
   std::size_t moves = 0;
-  with_threads(settings.threads, [&]() {
-    mesher(bbox, triangles, soup);
-    smoothing_timer.start();
-    if(settings.smoothing)
-      moves = smooth_boundary(soup, triangles, settings.smoothing_iterations, certified_min_dihedral_deg(settings));
-    smoothing_timer.stop();
-  });
+  mesher(bbox, triangles, soup);
+  smoothing_timer.start();
+  if(settings.smoothing)
+    moves = smooth_boundary(soup, triangles, settings.smoothing_iterations, certified_min_dihedral_deg(settings));
+  smoothing_timer.stop();
   if(stats)
   {
     *stats = mesher.statistics();
@@ -266,7 +265,7 @@ void mesh_polygon_soup(const PointRange& points, const PolygonRange& polygons, c
   for(Input_point& p : pts)
     p = frame.to_local(p);
   const Mesher_settings settings = mesher_settings(np, frame);
-  const auto is_mesh = [&polys]() { return Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polys); };
+  const auto is_mesh = [&polys]() { return is_polygon_soup_a_polygon_mesh(polys); };
   if(!is_mesh() && (!Polygon_mesh_processing::orient_polygon_soup(pts, polys) || !is_mesh()))
   {
     if(inside_test_of(np) == Inside_test::EXACT_SIDE_OF_TRIANGLE_MESH)
@@ -318,7 +317,8 @@ auto make_tetrahedron_soup(const TriangleMesh& tm, const NamedParameters& np = p
   -> Tetrahedron_soup<typename GetGeomTraits<TriangleMesh, NamedParameters>::type::Point_3>
 {
   Tetrahedron_soup<typename GetGeomTraits<TriangleMesh, NamedParameters>::type::Point_3> soup;
-  internal::mesh_triangle_mesh(tm, np, soup);
+  internal::with_threads(internal::mesher_settings(np).threads,
+                         [&]() { internal::mesh_triangle_mesh(tm, np, soup); });
   return soup;
 }
 
@@ -337,7 +337,8 @@ auto make_tetrahedron_soup(const PointRange& points, const PolygonRange& polygon
   -> Tetrahedron_soup<typename std::iterator_traits<typename PointRange::const_iterator>::value_type>
 {
   Tetrahedron_soup<typename std::iterator_traits<typename PointRange::const_iterator>::value_type> soup;
-  internal::mesh_polygon_soup(points, polygons, np, soup);
+  internal::with_threads(internal::mesher_settings(np).threads,
+                         [&]() { internal::mesh_polygon_soup(points, polygons, np, soup); });
   return soup;
 }
 
@@ -436,8 +437,8 @@ auto make_tetrahedron_soup(const PointRange& points, const PolygonRange& polygon
 ///       self-intersections, the winding number otherwise}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{threads}
-///     \cgalParamDescription{number of threads of the parallel stages (octree, signs, cut points, stencils,
-///       smoothing, most of the C3T3's construction)}
+///     \cgalParamDescription{number of threads of the parallel stages (the input's check for a polygon mesh,
+///       octree, signs, cut points, stencils, smoothing, most of the C3T3's construction)}
 ///     \cgalParamType{`int`}
 ///     \cgalParamDefault{1}
 ///     \cgalParamExtra{0 uses every hardware thread; without TBB (`CGAL_LINKED_WITH_TBB`) one thread runs.

@@ -9,6 +9,7 @@
 #include <CGAL/make_bcc_mesh_3.h>
 #include <CGAL/BCC_mesh_3/internal/local_frame.h>
 #include <CGAL/BCC_mesh_3/internal/oracles/Winding_number_oracle.h>
+#include <CGAL/BCC_mesh_3/internal/polygon_soup_is_mesh.h>
 #include <CGAL/BCC_mesh_3/internal/validation.h>
 #include <CGAL/BCC_mesh_3/mesh_quality.h>
 
@@ -260,6 +261,76 @@ TEST(Robust_input, Flipped_faces)
   // Holes and flips together: no exact path, the soup's orientation is repaired for the winding number.
   Soup both = with_holes(partly, {10, 20000}, 2);
   expect_solid("holes and every 7th face flipped", both, base_volume(), volume_tolerance, Inside_test::AUTOMATIC, true);
+}
+
+// The mesher's check that a repaired soup is a polygon mesh (polygon_soup_is_mesh.h) must answer as CGAL's
+// is_polygon_soup_a_polygon_mesh() does: on closed and open meshes, quads and polygons of more than 16 vertices,
+// and on each way a soup fails (short polygon, repeated vertex, repeated or flipped face, an edge of three faces,
+// two fans at a vertex).
+TEST(Robust_input, Polygon_mesh_check_agrees_with_CGAL)
+{
+  const std::vector<Polygon> tetrahedron = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  const auto with = [](std::vector<Polygon> polygons, const std::vector<Polygon>& more) {
+    polygons.insert(polygons.end(), more.begin(), more.end());
+    return polygons;
+  };
+  // a prism over a 20-gon: two 20-vertex caps and 20 quads
+  std::vector<Polygon> prism(2);
+  for(std::size_t i = 0; i < 20; ++i)
+  {
+    prism[0].push_back(19 - i);
+    prism[1].push_back(20 + i);
+    prism.push_back({i, (i + 1) % 20, 20 + (i + 1) % 20, 20 + i});
+  }
+  std::vector<Polygon> prism_repeated = prism;
+  prism_repeated[0][10] = prism_repeated[0][3];
+  const std::vector<Polygon> cube = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  std::vector<Polygon> one_flipped = base_mesh().polygons;
+  std::reverse(one_flipped[7].begin(), one_flipped[7].end());
+  // the tetrahedron and a copy of it sharing vertex 0 (a pinch), and the same with one face of the copy removed
+  std::vector<Polygon> pinched = tetrahedron;
+  for(const Polygon& f : tetrahedron)
+  {
+    Polygon g = f;
+    for(std::size_t& v : g)
+      v = (v == 0) ? 0 : v + 3;
+    pinched.push_back(g);
+  }
+  std::vector<Polygon> pinched_open = pinched;
+  pinched_open.pop_back();
+  pinched_open.erase(pinched_open.begin() + 4);
+  const struct
+  {
+    const char* what;
+    std::vector<Polygon> polygons;
+    bool is_mesh;
+  } cases[] = {
+    {"no polygon", {}, true},
+    {"tetrahedron", tetrahedron, true},
+    {"tetrahedron, one face removed", {tetrahedron.begin(), tetrahedron.end() - 1}, true},
+    {"one triangle", {{0, 1, 2}}, true},
+    {"cube of quads", cube, true},
+    {"prism of 20-gons", prism, true},
+    {"elephant", base_mesh().polygons, true},
+    {"elephant, one face removed", {base_mesh().polygons.begin() + 1, base_mesh().polygons.end()}, true},
+    {"a polygon of two vertices", with(tetrahedron, {{0, 1}}), false},
+    {"a vertex twice in a row", with(tetrahedron, {{4, 4, 5}}), false},
+    {"a vertex twice apart", with(cube, {{0, 8, 0, 9}}), false},
+    {"a 20-gon with a vertex twice", prism_repeated, false},
+    {"a face twice", with(tetrahedron, {tetrahedron[2]}), false},
+    {"a face flipped", one_flipped, false},
+    {"an edge of three faces", with({{0, 1, 2}, {1, 0, 3}}, {{0, 1, 4}}), false},
+    {"two closed fans at a vertex", pinched, false},
+    {"two open fans at a vertex", {{0, 1, 2}, {0, 3, 4}}, false},
+    {"a closed and an open fan at a vertex", pinched_open, false},
+    {"elephant, every 9th face removed (a vertex between two holes)", with_faces_removed(base_mesh(), 9).polygons,
+     false},
+  };
+  for(const auto& c : cases)
+  {
+    EXPECT_EQ(PMP::is_polygon_soup_a_polygon_mesh(c.polygons), c.is_mesh) << c.what << " (CGAL)";
+    EXPECT_EQ(BCC::internal::is_polygon_soup_a_polygon_mesh(c.polygons), c.is_mesh) << c.what;
+  }
 }
 
 // A fin of two triangles on an edge pointing inward (a non-manifold edge), and a small tetrahedron
