@@ -274,16 +274,27 @@ class Boundary_smoother
   }
 
   // smallest dihedral angle of the tetrahedra around v with v at `x`; -1 if one is not positively oriented.
-  // Stops at the first tetrahedron below `enough` (the value returned is then below `enough` too).
-  double star_min_angle(const std::size_t v, const Coord3& x, const double enough = -1) const
+  // Stops at the first tetrahedron below `enough` (the value returned is then below `enough` too). The tetrahedron at
+  // position `first` of v's star is measured first: the one that was smallest, likeliest to end a rejected step early.
+  // `*smallest_at` (if given) gets the position of the smallest measured (the one that ended the loop, if one did).
+  // The order changes no decision: the minimum of all is the same to the bit in any order, and any one below `enough`
+  // or not positively oriented rejects.
+  double star_min_angle(const std::size_t v, const Coord3& x, const double enough = -1, const std::size_t first = 0,
+                        std::size_t* smallest_at = nullptr) const
   {
     const Point px(x[0], x[1], x[2]);
+    const std::size_t* star = m_vertex_tets.begin(v);
+    const std::size_t n = std::size_t(m_vertex_tets.end(v) - star);
     double result = 180, cos_result = -1; // cos_result: what min_dihedral_angle_deg_capped needs to skip tetrahedra
-    for(const std::size_t* t = m_vertex_tets.begin(v); t != m_vertex_tets.end(v); ++t)
+    for(std::size_t k = 0; k < n; ++k)
     {
-      result = tet_min_angle(*t, v, x, px, result, cos_result, &cos_result);
-      if(result < 0)
+      const std::size_t i = (k == 0) ? first : (k <= first ? k - 1 : k); // first, then the others in order
+      const double angle = tet_min_angle(star[i], v, x, px, result, cos_result, &cos_result);
+      if(angle < result && smallest_at)
+        *smallest_at = i;
+      if(angle < 0)
         return -1;
+      result = angle;
       if(result < enough)
         return result;
     }
@@ -468,8 +479,9 @@ class Boundary_smoother
   // farther from the input than max(its distance now, `slack`); returns whether it moved.
   // `near_x`, `on_input`: the input's closest point to x, and another point of the input. The distance to
   // either bounds the distance to the input from above, which spares most closest-point queries.
+  // `tightest`: the position in v's star of its smallest angle at x.
   bool try_step(const std::size_t v, const Coord3& x, const Coord3& near_x, const Coord3& on_input, const double before,
-                const Coord3& step, const Input_surface<Kernel>& input, const double slack)
+                const std::size_t tightest, const Coord3& step, const Input_surface<Kernel>& input, const double slack)
   {
     const double max_distance = (std::max)(norm3(sub3(x, near_x)), slack);
     // A star clear of the floor may lose a tie's worth, which then cannot reach the floor; one at the floor must
@@ -480,10 +492,11 @@ class Boundary_smoother
       return (std::min)(norm3(sub3(y, near_x)), norm3(sub3(y, on_input))) <= max_distance ||
              input.distance(y, near_x) <= max_distance;
     };
+    std::size_t first = tightest; // then the one that rejected the last trial
     for(const double s : {1., 0.5, 0.25, 0.125})
     {
       const Coord3 y = add3(x, scale3(s, step));
-      if(star_min_angle(v, y, needed) >= needed && near_enough(y))
+      if(star_min_angle(v, y, needed, first, &first) >= needed && near_enough(y))
       {
         m_soup.points[v] = Point(y[0], y[1], y[2]);
         return true;
@@ -503,13 +516,14 @@ class Boundary_smoother
     const Coord3 step = sub3(target, x);
     if(!(norm3(step) > negligible_step * m_mean_edge_length))
       return false;
-    const double before = star_min_angle(v, x);
-    if(try_step(v, x, near_v, on_input, before, step, input, slack))
+    std::size_t tightest = 0;
+    const double before = star_min_angle(v, x, -1, 0, &tightest);
+    if(try_step(v, x, near_v, on_input, before, tightest, step, input, slack))
       return true;
     const Coord3 g = star_min_angle_gradient(v, x, before);
     const double gg = dot3(g, g), gs = dot3(g, step);
     return gg > 0 && gs < -level_step_cos * std::sqrt(gg * dot3(step, step)) &&
-           try_step(v, x, near_v, on_input, before, sub3(step, scale3(gs / gg, g)), input, slack);
+           try_step(v, x, near_v, on_input, before, tightest, sub3(step, scale3(gs / gg, g)), input, slack);
   }
 
   // the mean length of the boundary edges (each counted once per triangle side)
