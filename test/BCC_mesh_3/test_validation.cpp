@@ -137,6 +137,16 @@ void expect_vertex_dimensions(const C& c3t3)
 
 // --- build_c3t3 and is_valid_c3t3 on valid soups -----------------------------------------------
 
+// four corners uniform in [-1, 1]^3, any orientation
+std::array<CGAL::BCC_mesh_3::internal::Coord3, 4> random_tetrahedron(std::mt19937_64& random)
+{
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::array<CGAL::BCC_mesh_3::internal::Coord3, 4> t;
+  for(auto& p : t)
+    p = {unit(random), unit(random), unit(random)};
+  return t;
+}
+
 // min_dihedral_angle_deg skips atan2 for edges whose cosine rules them out, and the capped version (the
 // smoothing's) whole tetrahedra; they must still return the minimum of the six angles, or that capped, bit for
 // bit (stencil choices, the certificate and the smoothing's acceptance compare these numbers).
@@ -153,9 +163,7 @@ TEST(DihedralAngles, MinimumIsTheSmallestOfTheSixToTheBit)
     {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, -1}}}};                            // inverted
   for(int i = 0; i < 20000; ++i)
   {
-    std::array<I::Coord3, 4> t;
-    for(auto& p : t)
-      p = {unit(random), unit(random), unit(random)};
+    std::array<I::Coord3, 4> t = random_tetrahedron(random);
     if(i % 4 == 1) // near-flat: the fourth corner close to the plane of the others
       for(int k = 0; k < 3; ++k)
         t[3][k] = (t[0][k] + t[1][k] + t[2][k]) / 3 + 1e-7 * unit(random);
@@ -183,18 +191,15 @@ TEST(DihedralAngles, MinimumIsTheSmallestOfTheSixToTheBit)
 }
 
 // The smoothing's projected steps follow these gradients: each must match central differences of the angle, for
-// every edge and every corner, on well-shaped and on flat tetrahedra.
+// every edge and every corner, on random tetrahedra with room for the differences (volume and angles not too small).
 TEST(DihedralAngles, GradientMatchesCentralDifferences)
 {
   namespace I = CGAL::BCC_mesh_3::internal;
   std::mt19937_64 random(20261213);
-  std::uniform_real_distribution<double> unit(-1, 1);
   std::size_t checked = 0;
   for(int n = 0; n < 2000; ++n)
   {
-    std::array<I::Coord3, 4> p;
-    for(auto& q : p)
-      q = {unit(random), unit(random), unit(random)};
+    const std::array<I::Coord3, 4> p = random_tetrahedron(random);
     const I::Tet_normals<double> t = I::tet_normals<double>(p[0], p[1], p[2], p[3]);
     const std::array<double, 6> a = I::dihedral_angles_deg(p[0], p[1], p[2], p[3]);
     if(!(t.six_volume > 0.05) || *std::min_element(a.begin(), a.end()) < 5) // differences need room to be accurate
@@ -234,13 +239,10 @@ TEST(DihedralAngles, AnglesUpToALimitAreExactlyThoseAtMostIt)
 {
   namespace I = CGAL::BCC_mesh_3::internal;
   std::mt19937_64 random(20261214);
-  std::uniform_real_distribution<double> unit(-1, 1);
   std::size_t reported = 0;
   for(int n = 0; n < 5000; ++n)
   {
-    std::array<I::Coord3, 4> p;
-    for(auto& q : p)
-      q = {unit(random), unit(random), unit(random)};
+    const std::array<I::Coord3, 4> p = random_tetrahedron(random);
     const I::Tet_normals<double> t = I::tet_normals<double>(p[0], p[1], p[2], p[3]);
     if(!(t.six_volume > 0))
       continue;

@@ -254,21 +254,24 @@ class Boundary_smoother
 
   Coord3 position(const std::size_t v) const { return to_coord3(m_soup.points[v]); }
 
-  // min(smallest dihedral angle of tetrahedron t with its vertex v at x = px, upper), given cos_upper = cos(upper),
+  // the corners of tetrahedron t with its vertex v at x (v: a vertex of t, or none to take t as it is)
+  std::array<Coord3, 4> corners(const std::size_t t, const std::size_t v, const Coord3& x) const
+  {
+    std::array<Coord3, 4> c;
+    for(std::size_t i = 0; i < 4; ++i)
+      c[i] = (m_soup.tetrahedra[t][i] == v) ? x : position(m_soup.tetrahedra[t][i]);
+    return c;
+  }
+
+  // min(smallest dihedral angle of tetrahedron t with its vertex v at x, upper), given cos_upper = cos(upper),
   // and its cosine in `cos_result` when below `upper` (see min_dihedral_angle_deg_capped); -1 if t is not positively
   // oriented. v: a vertex of t, or none to take t as it is.
-  double tet_min_angle(const std::size_t t, const std::size_t v, const Coord3& x, const Point& px,
-                       const double upper = 180, const double cos_upper = -1, double* cos_result = nullptr) const
+  double tet_min_angle(const std::size_t t, const std::size_t v, const Coord3& x, const double upper = 180,
+                       const double cos_upper = -1, double* cos_result = nullptr) const
   {
-    std::array<Point, 4> p;
-    std::array<Coord3, 4> c;
-    for(int i = 0; i < 4; ++i)
-    {
-      const std::size_t w = m_soup.tetrahedra[t][i];
-      p[i] = (w == v) ? px : m_soup.points[w];
-      c[i] = (w == v) ? x : position(w);
-    }
-    if(Orientation_3()(p[0], p[1], p[2], p[3]) != POSITIVE)
+    const std::array<Coord3, 4> c = corners(t, v, x);
+    const auto point = [&c](const std::size_t i) { return Point(c[i][0], c[i][1], c[i][2]); };
+    if(Orientation_3()(point(0), point(1), point(2), point(3)) != POSITIVE)
       return -1;
     return min_dihedral_angle_deg_capped(c[0], c[1], c[2], c[3], upper, cos_upper, cos_result);
   }
@@ -282,14 +285,13 @@ class Boundary_smoother
   double star_min_angle(const std::size_t v, const Coord3& x, const double enough = -1, const std::size_t first = 0,
                         std::size_t* smallest_at = nullptr) const
   {
-    const Point px(x[0], x[1], x[2]);
     const std::size_t* star = m_vertex_tets.begin(v);
     const std::size_t n = std::size_t(m_vertex_tets.end(v) - star);
     double result = 180, cos_result = -1; // cos_result: what min_dihedral_angle_deg_capped needs to skip tetrahedra
     for(std::size_t k = 0; k < n; ++k)
     {
       const std::size_t i = (k == 0) ? first : (k <= first ? k - 1 : k); // first, then the others in order
-      const double angle = tet_min_angle(star[i], v, x, px, result, cos_result, &cos_result);
+      const double angle = tet_min_angle(star[i], v, x, result, cos_result, &cos_result);
       if(angle < result && smallest_at)
         *smallest_at = i;
       if(angle < 0)
@@ -446,15 +448,9 @@ class Boundary_smoother
     const double cos_upper = std::cos(upper * (3.14159265358979323846 / 180.));
     for(const std::size_t* t = m_vertex_tets.begin(v); t != m_vertex_tets.end(v); ++t)
     {
-      std::array<Coord3, 4> c;
-      int corner = 0;
-      for(int i = 0; i < 4; ++i)
-      {
-        const std::size_t w = m_soup.tetrahedra[*t][std::size_t(i)];
-        c[std::size_t(i)] = (w == v) ? x : position(w);
-        if(w == v)
-          corner = i;
-      }
+      const std::array<Coord3, 4> c = corners(*t, v, x);
+      const std::array<std::size_t, 4>& tet = m_soup.tetrahedra[*t];
+      const int corner = int(std::find(tet.begin(), tet.end(), v) - tet.begin());
       const Tet_normals<double> normals = tet_normals<double>(c[0], c[1], c[2], c[3]);
       for_each_dihedral_angle_up_to(normals, upper, cos_upper, [&](const int e, double) {
         const Coord3 g = edge_dihedral_angle_gradient_deg(c, normals, e, corner);
@@ -591,7 +587,7 @@ class Boundary_smoother
     std::vector<double> angle(star_tets.size());
     parallel_for_blocks(star_tets.size(), [&](std::size_t first, std::size_t last) {
       for(std::size_t i = first; i < last; ++i)
-        angle[i] = tet_min_angle(star_tets[i], no_vertex, Coord3{0, 0, 0}, Point());
+        angle[i] = tet_min_angle(star_tets[i], no_vertex, Coord3{0, 0, 0});
     });
     return angle.empty() ? 180. : *std::min_element(angle.begin(), angle.end());
   }
