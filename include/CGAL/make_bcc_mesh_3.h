@@ -94,17 +94,22 @@ template <class Oracle, class Point_3>
 void run_mesher(const Oracle& oracle, const Bbox_3& bbox, const std::vector<std::array<Coord3, 3> >& triangles,
                 const Mesher_settings& settings, double oracle_s, Statistics* stats, Tetrahedron_soup<Point_3>& soup)
 {
-  BCC_mesher_3<Oracle> mesher(oracle, settings);
+  Statistics mesher_stats;
+  {
+    // the lattice, its signs and cut points die here, before the smoothing, which then reuses their memory
+    BCC_mesher_3<Oracle> mesher(oracle, settings);
+    mesher(bbox, triangles, soup);
+    mesher_stats = mesher.statistics();
+  }
   Real_timer smoothing_timer;
   std::size_t moves = 0;
-  mesher(bbox, triangles, soup);
   smoothing_timer.start();
   if(settings.smoothing)
     moves = smooth_boundary(soup, triangles, settings.smoothing_iterations, certified_min_dihedral_deg(settings));
   smoothing_timer.stop();
   if(stats)
   {
-    *stats = mesher.statistics();
+    *stats = mesher_stats;
     stats->input_faces = triangles.size();
     stats->timings_s.insert(stats->timings_s.begin(), {"oracle", oracle_s});
     if(settings.smoothing)

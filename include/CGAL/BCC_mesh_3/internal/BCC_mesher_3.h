@@ -186,6 +186,9 @@ public:
       m_stats.octree_leaves = m_octree.leaves().size();
       start_stage();
       build_graded_bcc_lattice(m_octree, m_graded);
+      // what the later stages do not read is freed for them to reuse
+      m_octree = Bcc_octree();
+      std::vector<Int3>().swap(m_graded.int_nodes);
       end_stage("lattice");
       run_stages(m_graded, soup);
     }
