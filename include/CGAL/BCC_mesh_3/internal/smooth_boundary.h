@@ -155,6 +155,12 @@ class Boundary_smoother
 
   static constexpr std::size_t no_vertex = std::size_t(-1);
 
+  struct Pull
+  {
+    std::size_t vertex;
+    Coord3 shift;
+  };
+
   Tetrahedron_soup<Point>& m_soup;
   double m_bound_deg;
   std::vector<std::array<std::size_t, 3> > m_triangles; // boundary triangles, out of the input's interior
@@ -341,14 +347,15 @@ class Boundary_smoother
 
   // The pull of the features the mesh misses: for each input vertex q farther than `min_distance` from the
   // mesh surface, with c its nearest surface point, the corners of the triangle holding c are pulled by
-  // q - c (the translation that would bring c onto q). A corner pulled by several keeps the longest pull;
-  // `has_pull` tells which corners have one. When c lies on an edge or a vertex, several triangles hold it and
-  // the tree returns one of them by rounding: the pulled triangle is the one of smallest index among those as
-  // near to q (relative tie `pull_tie`), so that the choice does not depend on the input's scale or offset.
+  // q - c (the translation that would bring c onto q). A corner pulled by several keeps the longest pull (the
+  // first of those as long, relative tie `pull_tie`). Returns the pulled corners only, by increasing index: they
+  // are few, and arrays over all the soup's points would cost it 33 bytes a point. When c lies on an edge or a
+  // vertex, several triangles hold it and the tree returns one of them by rounding: the pulled triangle is the one
+  // of smallest index among those as near to q (relative tie `pull_tie`), so that the choice does not depend on
+  // the input's scale or offset.
   // Only the input vertices farther than `min_distance` from the triangle that was nearest at the last call
   // (m_pull_hints) are queried: the others are near enough already, and most are.
-  std::vector<Coord3> pulls(const std::vector<Coord3>& input_vertices, const double min_distance,
-                            std::vector<char>& has_pull)
+  std::vector<Pull> pulls(const std::vector<Coord3>& input_vertices, const double min_distance)
   {
     std::vector<Triangle> triangles;
     std::vector<std::size_t> triangle_of; // boundary triangle of each non-degenerate Triangle
@@ -367,9 +374,7 @@ class Boundary_smoother
         triangle_of.push_back(f);
       }
     }
-    std::vector<Coord3> result = vector_in_huge_pages(m_soup.points.size(), Coord3{0, 0, 0});
-    std::vector<double> longest = vector_in_huge_pages(m_soup.points.size(), min_distance);
-    has_pull = vector_in_huge_pages<char>(m_soup.points.size(), 0);
+    std::vector<Pull> result;
     if(triangles.empty())
       return result;
     const auto input_point = [&](const std::size_t i) {
@@ -416,23 +421,39 @@ class Boundary_smoother
             best = *f;
       return best;
     };
+    std::vector<Pull> candidates; // in the order of `far`, which the stable sort keeps per corner
     for(std::size_t k = 0; k < far.size(); ++k)
     {
       const std::size_t hit = std::size_t(hits[k].second - triangles.cbegin());
       m_pull_hints[far[k]] = triangle_of[hit];
       const Coord3 pull = sub3(input_vertices[far[k]], to_coord3(hits[k].first));
-      const double d = norm3(pull);
-      if(!(d > min_distance))
+      if(norm3(pull) > min_distance * (1 + pull_tie))
+        for(std::size_t v : m_triangles[nearest_triangle(input_point(far[k]), hit)])
+          candidates.push_back({v, pull});
+    }
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const Pull& a, const Pull& b) { return a.vertex < b.vertex; });
+    double longest = 0;
+    for(const Pull& c : candidates)
+    {
+      const bool same_vertex = !result.empty() && result.back().vertex == c.vertex;
+      if(same_vertex && !(norm3(c.shift) > longest * (1 + pull_tie)))
         continue;
-      for(std::size_t v : m_triangles[nearest_triangle(input_point(far[k]), hit)])
-        if(d > longest[v] * (1 + pull_tie))
-        {
-          longest[v] = d;
-          result[v] = pull;
-          has_pull[v] = 1;
-        }
+      longest = norm3(c.shift);
+      if(same_vertex)
+        result.back() = c;
+      else
+        result.push_back(c);
     }
     return result;
+  }
+
+  // v's pull in `pulls` (sorted by vertex), or none
+  static const Coord3* pull_of(const std::vector<Pull>& pulls, const std::size_t v)
+  {
+    const auto it = std::lower_bound(pulls.begin(), pulls.end(), v,
+                                     [](const Pull& p, const std::size_t w) { return p.vertex < w; });
+    return (it != pulls.end() && it->vertex == v) ? &it->shift : nullptr;
   }
 
   // The gradient (degrees per unit length) of star_min_angle at v's position x, where it is `smallest`: the limit of
@@ -650,19 +671,17 @@ public:
     }, 256);
     const double farthest = distance.empty() ? 0. : *std::max_element(distance.begin(), distance.end());
     const double slack = distance_slack * farthest;
-    std::vector<char> has_pull;
-    const std::vector<Coord3> pull = pulls(input.vertices(), attraction_distance * m_mean_edge_length, has_pull);
+    const std::vector<Pull> pull = pulls(input.vertices(), attraction_distance * m_mean_edge_length);
     m_moved = vector_in_huge_pages<char>(m_soup.points.size(), 0);
     for(const std::vector<std::size_t>& level : m_levels)
       parallel_for_blocks(level.size(), [&](std::size_t first, std::size_t last) {
         for(std::size_t i = first; i < last; ++i)
         {
           const std::size_t v = level[i];
+          const Coord3* p = pull_of(pull, v);
           // a pull's target is off the input: near_v stands in for the other input point
-          const Coord3 target =
-            has_pull[v] ? add3(position(v), pull[v]) : input.closest_point(normal_fit(v, normals), nearest[v]);
-          m_moved[v] = move(v, nearest[v], has_pull[v] ? nearest[v] : target, target, input,
-                          has_pull[v] ? pull_slack * norm3(pull[v]) : slack);
+          const Coord3 target = p ? add3(position(v), *p) : input.closest_point(normal_fit(v, normals), nearest[v]);
+          m_moved[v] = move(v, nearest[v], p ? nearest[v] : target, target, input, p ? pull_slack * norm3(*p) : slack);
         }
       }, 8);
     m_nearest = std::move(nearest);
