@@ -76,6 +76,11 @@ constexpr double distance_slack = 0.5;
 // it then lies nearer the input than that feature lay from the mesh.
 constexpr double pull_slack = 0.9;
 
+// The first pulls' queries start from the nearest of the first corners of one boundary triangle in this many (a
+// k-d tree over them): a start near the query is enough, and over all the triangles the k-d tree took longer to
+// build than the queries it sped up (bunny00 at depth 7: 0.15 s against 0.006 s for one in 8, the queries 0.09 and
+// 0.10 s).
+constexpr std::size_t pull_hint_sample = 8;
 // Relative difference of distances below which two mesh triangles are equally near an input vertex, or two pulls
 // equally long (rounding, which the input's scale changes, is about 1e-16; an offset of 1e6 rounds the input at
 // 1e-10 of the box, by estimate about 1e-7 of a pull at depth 6, whose pulls are a quarter of a 1/64 cell or more).
@@ -398,7 +403,12 @@ class Boundary_smoother
       return result;
     Triangle_tree<Kernel> tree(triangles.begin(), triangles.end());
     if(std::any_of(far.begin(), far.end(), [&](const std::size_t i) { return hint_of(i) == std::size_t(-1); }))
-      tree.accelerate_distance_queries();
+    {
+      std::vector<typename Triangle_tree<Kernel>::Point_and_primitive_id> sample;
+      for(std::size_t i = 0; i < triangles.size(); i += pull_hint_sample)
+        sample.emplace_back(triangles[i].vertex(0), triangles.cbegin() + std::ptrdiff_t(i));
+      tree.accelerate_distance_queries(sample.begin(), sample.end());
+    }
     std::vector<typename Triangle_tree<Kernel>::Point_and_primitive_id> hits(far.size());
     parallel_for_blocks(far.size(), [&](std::size_t first, std::size_t last) {
       for(std::size_t k = first; k < last; ++k)
