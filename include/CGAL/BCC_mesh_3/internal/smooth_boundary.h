@@ -45,6 +45,7 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Bbox_3.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/enum.h>
 
@@ -52,6 +53,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <iterator>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -177,6 +179,12 @@ class Boundary_smoother
   std::vector<Coord3> m_nearest;          // the input's closest point to each vertex at the last iteration
   std::vector<char> m_moved;              // whether each vertex moved at the last iteration
   std::vector<std::size_t> m_pull_hints;  // the boundary triangle nearest to each input vertex at the last pulls()
+  // The tree of the first pulls() over the boundary triangles as they were then, kept for the later calls
+  // (nearest_now): those move little, and rebuilding the tree cost them more than their few queries.
+  std::vector<Triangle> m_tree_triangles;      // the non-degenerate boundary triangles then, in the tree
+  std::vector<std::size_t> m_tree_triangle_of; // boundary triangle of each
+  std::vector<std::size_t> m_untreed;          // the boundary triangles that were degenerate then
+  Triangle_tree<Kernel> m_pull_tree;
 
   // The triangles oriented out of the input's interior,
   // each starting at its smallest vertex, in the order of their sorted vertex triples: the same list whichever
@@ -360,11 +368,63 @@ class Boundary_smoother
   // the input's scale or offset.
   // Only the input vertices farther than `min_distance` from the triangle that was nearest at the last call
   // (m_pull_hints) are queried: the others are near enough already, and most are.
+  // The largest distance a corner of the kept tree's triangles moved since the tree was built.
+  double drift() const
+  {
+    double d = 0;
+    for(std::size_t i = 0; i < m_tree_triangles.size(); ++i)
+      for(int j = 0; j < 3; ++j)
+        d = (std::max)(d, std::sqrt(CGAL::to_double(CGAL::squared_distance(
+                            m_tree_triangles[i].vertex(j), m_soup.points[m_triangles[m_tree_triangle_of[i]][std::size_t(j)]]))));
+    return d;
+  }
+
+  // The closest point to q on the boundary triangles `now` (`index_of`: position in `now` of each boundary triangle,
+  // or none if degenerate) and the boundary triangle holding it, the smallest of those as near; `hint`: a position
+  // in `now`, or none. From the kept tree: a triangle within d of q now was within d + `drift` of it when the tree
+  // was built, so the one nearest now is among those the tree finds within the hint's distance plus `drift`.
+  std::pair<Point, std::size_t> nearest_now(const Point& q, const std::size_t hint, const double drift,
+                                            const std::vector<Triangle>& now,
+                                            const std::vector<std::size_t>& index_of) const
+  {
+    std::size_t best = m_triangles.size();
+    double best_d2 = std::numeric_limits<double>::infinity();
+    const auto consider = [&](const std::size_t f) {
+      if(index_of[f] == std::size_t(-1))
+        return;
+      const double d2 = CGAL::to_double(CGAL::squared_distance(q, now[index_of[f]]));
+      if(d2 < best_d2 || (d2 == best_d2 && f < best))
+      {
+        best = f;
+        best_d2 = d2;
+      }
+    };
+    if(hint == std::size_t(-1)) // no bound: every triangle (boundary triangles of positive tetrahedra never degenerate)
+      for(std::size_t f = 0; f < m_triangles.size(); ++f)
+        consider(f);
+    else
+    {
+      // 1e-9: the distances' rounding; the box is rounded outward
+      const double r = (std::sqrt(CGAL::to_double(CGAL::squared_distance(q, now[hint]))) + drift) * (1 + 1e-9);
+      constexpr double infinity = std::numeric_limits<double>::infinity();
+      const auto below = [&](const int i) { return std::nextafter(CGAL::to_double(q[i]) - r, -infinity); };
+      const auto above = [&](const int i) { return std::nextafter(CGAL::to_double(q[i]) + r, infinity); };
+      std::vector<typename Triangle_tree<Kernel>::Primitive_id> found;
+      m_pull_tree.all_intersected_primitives(Bbox_3(below(0), below(1), below(2), above(0), above(1), above(2)),
+                                             std::back_inserter(found));
+      for(const auto id : found)
+        consider(m_tree_triangle_of[std::size_t(id - m_tree_triangles.cbegin())]);
+      for(const std::size_t f : m_untreed)
+        consider(f);
+    }
+    return {typename Kernel::Construct_projected_point_3()(now[index_of[best]], q), best};
+  }
+
   std::vector<Pull> pulls(const std::vector<Coord3>& input_vertices, const double min_distance)
   {
-    std::vector<Triangle> triangles;
+    std::vector<Triangle> current;
     std::vector<std::size_t> triangle_of; // boundary triangle of each non-degenerate Triangle
-    reserve_in_huge_pages(triangles, m_triangles.size());
+    reserve_in_huge_pages(current, m_triangles.size());
     reserve_in_huge_pages(triangle_of, m_triangles.size());
     // inverse of triangle_of
     std::vector<std::size_t> index_of = vector_in_huge_pages(m_triangles.size(), std::size_t(-1));
@@ -374,13 +434,13 @@ class Boundary_smoother
       const Triangle tr(m_soup.points[t[0]], m_soup.points[t[1]], m_soup.points[t[2]]);
       if(!tr.is_degenerate())
       {
-        index_of[f] = triangles.size();
-        triangles.push_back(tr);
+        index_of[f] = current.size();
+        current.push_back(tr);
         triangle_of.push_back(f);
       }
     }
     std::vector<Pull> result;
-    if(triangles.empty())
+    if(current.empty())
       return result;
     const auto input_point = [&](const std::size_t i) {
       return Point(input_vertices[i][0], input_vertices[i][1], input_vertices[i][2]);
@@ -395,36 +455,53 @@ class Boundary_smoother
         {
           const std::size_t h = hint_of(i);
           if(h == std::size_t(-1) ||
-             std::sqrt(CGAL::to_double(CGAL::squared_distance(input_point(i), triangles[h]))) > min_distance)
+             std::sqrt(CGAL::to_double(CGAL::squared_distance(input_point(i), current[h]))) > min_distance)
             out.push_back(i);
         }
       });
     if(far.empty())
       return result;
-    Triangle_tree<Kernel> tree(triangles.begin(), triangles.end());
-    if(std::any_of(far.begin(), far.end(), [&](const std::size_t i) { return hint_of(i) == std::size_t(-1); }))
+    // (closest point, boundary triangle) per far vertex: the first call builds the tree on the triangles as they
+    // are and asks it; the later ones ask nearest_now
+    std::vector<std::pair<Point, std::size_t> > hits(far.size());
+    const bool fresh = m_pull_tree.empty();
+    if(fresh)
     {
+      m_tree_triangles.swap(current);
+      m_tree_triangle_of = triangle_of;
+      for(std::size_t f = 0; f < m_triangles.size(); ++f)
+        if(index_of[f] == std::size_t(-1))
+          m_untreed.push_back(f);
+      m_pull_tree.insert(m_tree_triangles.begin(), m_tree_triangles.end());
       std::vector<typename Triangle_tree<Kernel>::Point_and_primitive_id> sample;
-      for(std::size_t i = 0; i < triangles.size(); i += pull_hint_sample)
-        sample.emplace_back(triangles[i].vertex(0), triangles.cbegin() + std::ptrdiff_t(i));
-      tree.accelerate_distance_queries(sample.begin(), sample.end());
+      for(std::size_t i = 0; i < m_tree_triangles.size(); i += pull_hint_sample)
+        sample.emplace_back(m_tree_triangles[i].vertex(0), m_tree_triangles.cbegin() + std::ptrdiff_t(i));
+      m_pull_tree.accelerate_distance_queries(sample.begin(), sample.end());
     }
-    std::vector<typename Triangle_tree<Kernel>::Point_and_primitive_id> hits(far.size());
+    const std::vector<Triangle>& triangles = fresh ? m_tree_triangles : current;
+    const double moved = fresh ? 0. : drift();
     parallel_for_blocks(far.size(), [&](std::size_t first, std::size_t last) {
       for(std::size_t k = first; k < last; ++k)
       {
+        const Point q = input_point(far[k]);
         const std::size_t h = hint_of(far[k]);
-        hits[k] = (h == std::size_t(-1))
-                    ? tree.closest_point_and_primitive(input_point(far[k]))
-                    : tree.closest_point_and_primitive(input_point(far[k]),
-                                                       {triangles[h].vertex(0), triangles.cbegin() + std::ptrdiff_t(h)});
+        if(!fresh)
+        {
+          hits[k] = nearest_now(q, h, moved, triangles, index_of);
+          continue;
+        }
+        const auto hit = (h == std::size_t(-1))
+                           ? m_pull_tree.closest_point_and_primitive(q)
+                           : m_pull_tree.closest_point_and_primitive(q, {triangles[h].vertex(0),
+                                                                         triangles.cbegin() + std::ptrdiff_t(h)});
+        hits[k] = {hit.first, triangle_of[std::size_t(hit.second - triangles.cbegin())]};
       }
     }, 256);
     m_pull_hints.resize(input_vertices.size(), m_triangles.size());
     const auto nearest_triangle = [&](const Point& q, const std::size_t hit) {
-      const double d2 = CGAL::to_double(CGAL::squared_distance(q, triangles[hit]));
-      std::size_t best = triangle_of[hit];
-      for(const std::size_t corner : m_triangles[triangle_of[hit]])
+      const double d2 = CGAL::to_double(CGAL::squared_distance(q, triangles[index_of[hit]]));
+      std::size_t best = hit;
+      for(const std::size_t corner : m_triangles[hit])
         for(const std::size_t* f = m_vertex_triangles.begin(corner); f != m_vertex_triangles.end(corner); ++f)
           if(*f < best && index_of[*f] != std::size_t(-1) &&
              CGAL::to_double(CGAL::squared_distance(q, triangles[index_of[*f]])) <= d2 * (1 + pull_tie))
@@ -434,8 +511,8 @@ class Boundary_smoother
     std::vector<Pull> candidates; // in the order of `far`, which the stable sort keeps per corner
     for(std::size_t k = 0; k < far.size(); ++k)
     {
-      const std::size_t hit = std::size_t(hits[k].second - triangles.cbegin());
-      m_pull_hints[far[k]] = triangle_of[hit];
+      const std::size_t hit = hits[k].second;
+      m_pull_hints[far[k]] = hit;
       const Coord3 pull = sub3(input_vertices[far[k]], to_coord3(hits[k].first));
       if(norm3(pull) > min_distance * (1 + pull_tie))
         for(std::size_t v : m_triangles[nearest_triangle(input_point(far[k]), hit)])
