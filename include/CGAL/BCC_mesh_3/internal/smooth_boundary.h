@@ -373,9 +373,12 @@ class Boundary_smoother
   {
     double d = 0;
     for(std::size_t i = 0; i < m_tree_triangles.size(); ++i)
+    {
+      const std::array<std::size_t, 3>& t = m_triangles[m_tree_triangle_of[i]];
       for(int j = 0; j < 3; ++j)
-        d = (std::max)(d, std::sqrt(CGAL::to_double(CGAL::squared_distance(
-                            m_tree_triangles[i].vertex(j), m_soup.points[m_triangles[m_tree_triangle_of[i]][std::size_t(j)]]))));
+        d = (std::max)(d, std::sqrt(CGAL::to_double(
+                            CGAL::squared_distance(m_tree_triangles[i].vertex(j), m_soup.points[t[std::size_t(j)]]))));
+    }
     return d;
   }
 
@@ -468,7 +471,7 @@ class Boundary_smoother
     if(fresh)
     {
       m_tree_triangles.swap(current);
-      m_tree_triangle_of = triangle_of;
+      m_tree_triangle_of.swap(triangle_of);
       for(std::size_t f = 0; f < m_triangles.size(); ++f)
         if(index_of[f] == std::size_t(-1))
           m_untreed.push_back(f);
@@ -494,7 +497,7 @@ class Boundary_smoother
                            ? m_pull_tree.closest_point_and_primitive(q)
                            : m_pull_tree.closest_point_and_primitive(q, {triangles[h].vertex(0),
                                                                          triangles.cbegin() + std::ptrdiff_t(h)});
-        hits[k] = {hit.first, triangle_of[std::size_t(hit.second - triangles.cbegin())]};
+        hits[k] = {hit.first, m_tree_triangle_of[std::size_t(hit.second - triangles.cbegin())]};
       }
     }, 256);
     m_pull_hints.resize(input_vertices.size(), m_triangles.size());
