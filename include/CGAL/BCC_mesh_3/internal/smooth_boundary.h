@@ -684,23 +684,28 @@ class Boundary_smoother
 
   // The smallest dihedral angle of the tetrahedra around the movable vertices, the only ones a move changes: no
   // star may end below it, so the soup's minimum does not decrease. All of them, whatever their subdomain index,
-  // so that the inside moves the same whichever side the domain is. Each tetrahedron is measured once.
+  // so that the inside moves the same whichever side the domain is. Each block keeps a running minimum, which lets
+  // tet_min_angle skip the atan2 of every tetrahedron whose angles all exceed it (most); the minimum is the same to
+  // the bit in any order.
   double floor() const
   {
     std::vector<char> in_a_star = vector_in_huge_pages<char>(m_soup.tetrahedra.size(), 0);
     for(const std::size_t v : m_vertices)
       for(const std::size_t* t = m_vertex_tets.begin(v); t != m_vertex_tets.end(v); ++t)
         in_a_star[*t] = 1;
-    std::vector<std::size_t> star_tets;
-    for(std::size_t t = 0; t < in_a_star.size(); ++t)
-      if(in_a_star[t])
-        star_tets.push_back(t);
-    std::vector<double> angle(star_tets.size());
-    parallel_for_blocks(star_tets.size(), [&](std::size_t first, std::size_t last) {
-      for(std::size_t i = first; i < last; ++i)
-        angle[i] = tet_min_angle(star_tets[i], no_vertex, Coord3{0, 0, 0});
-    });
-    return angle.empty() ? 180. : *std::min_element(angle.begin(), angle.end());
+    const std::size_t blocks = (in_a_star.size() + parallel_grain - 1) / parallel_grain;
+    std::vector<double> block_min(blocks, 180.);
+    parallel_for_blocks(blocks, [&](std::size_t first, std::size_t last) {
+      for(std::size_t b = first; b < last; ++b)
+      {
+        double smallest = 180, cos_smallest = -1;
+        for(std::size_t t = b * parallel_grain; t < (std::min)(in_a_star.size(), (b + 1) * parallel_grain); ++t)
+          if(in_a_star[t])
+            smallest = tet_min_angle(t, no_vertex, Coord3{0, 0, 0}, smallest, cos_smallest, &cos_smallest);
+        block_min[b] = smallest;
+      }
+    }, 1);
+    return block_min.empty() ? 180. : *std::min_element(block_min.begin(), block_min.end());
   }
 
   // The vertices of `triangles` not on the hull of the fill, which must stay, increasing. The tetrahedra fill the box
