@@ -67,9 +67,6 @@ enum class Face_matching_error
 // For every face 4t+k, `opposite[4t+k]` is the id of the same triangle in the other tetrahedron that
 // has it, or `no_face` if only one tetrahedron has it. `used[v]` tells whether point v is a vertex of
 // some tetrahedron. On error, `bad_tet` gets a tetrahedron involved in the problem.
-// With `filed`, only the faces whose three vertices v have filed[v] are matched (and checked), the others keep
-// `no_face`, and the incidence lists only such vertices: the boundary smoothing needs the faces between two
-// subdomains, a small part of the soup.
 class Face_matching
 {
 public:
@@ -81,9 +78,8 @@ public:
 
   Face_matching_error run(const std::size_t number_of_points,
                           const std::vector<std::array<std::size_t, 4> >& tets,
-                          std::size_t& bad_tet, const std::vector<char>* filed = nullptr)
+                          std::size_t& bad_tet)
   {
-    const auto is_filed = [filed](const std::size_t v) { return !filed || (*filed)[v]; };
     bad_tet = 0;
     const std::size_t m = tets.size();
     if(m >= (std::size_t(1) << 30) || number_of_points >= std::size_t(no_face))
@@ -108,8 +104,7 @@ public:
             bad_tet = t;
             return Face_matching_error::DEGENERATE_TETRAHEDRON;
           }
-        if(is_filed(T[j]))
-          ++incident_offsets[T[j] + 1];
+        ++incident_offsets[T[j] + 1];
       }
     }
     for(std::size_t v = 0; v < number_of_points; ++v)
@@ -120,8 +115,7 @@ public:
       std::vector<std::uint32_t> fill(incident_offsets.begin(), incident_offsets.end() - 1);
       for(std::size_t t = 0; t < m; ++t)
         for(int j = 0; j < 4; ++j)
-          if(is_filed(tets[t][j]))
-            incident_tets[fill[tets[t][j]]++] = std::uint32_t(t);
+          incident_tets[fill[tets[t][j]]++] = std::uint32_t(t);
     }
 
     // Each face is filed under its smallest vertex. The vertices go in chunks, in parallel; a chunk
@@ -135,7 +129,7 @@ public:
       for(std::size_t c = first; c < last; ++c)
         for(std::size_t v = c * parallel_grain;
             v < (std::min)(number_of_points, (c + 1) * parallel_grain) && errors[c].first == Face_matching_error::NONE; ++v)
-          errors[c].first = pair_faces_filed_under(v, tets, is_filed, local, errors[c].second);
+          errors[c].first = pair_faces_filed_under(v, tets, local, errors[c].second);
     }, 1);
     for(const auto& e : errors)
       if(e.first != Face_matching_error::NONE)
@@ -155,9 +149,8 @@ private:
   };
 
   // Pairs the faces filed under v by sorting them (`local`: scratch space).
-  template <class Is_filed>
   Face_matching_error pair_faces_filed_under(const std::size_t v, const std::vector<std::array<std::size_t, 4> >& tets,
-                                             const Is_filed& is_filed, std::vector<Entry>& local, std::size_t& bad_tet)
+                                             std::vector<Entry>& local, std::size_t& bad_tet)
   {
     local.clear();
     for(std::uint32_t q = incident_offsets[v]; q < incident_offsets[v + 1]; ++q)
@@ -173,7 +166,7 @@ private:
         for(int j = 0; j < 4; ++j)
           if(j != k && T[j] != v)
             o[n++] = T[j];
-        if(o[0] < v || o[1] < v || !is_filed(o[0]) || !is_filed(o[1]))
+        if(o[0] < v || o[1] < v)
           continue;
         if(o[1] < o[0])
           std::swap(o[0], o[1]);

@@ -186,17 +186,16 @@ class Boundary_smoother
   std::vector<std::size_t> m_untreed;          // the boundary triangles that were degenerate then
   Triangle_tree<Kernel> m_pull_tree;
 
-  // The triangles oriented out of the input's interior,
-  // each starting at its smallest vertex, in the order of their sorted vertex triples: the same list whichever
-  // side the domain is on (inside, outside and both give the same surface with other labels), so that the
-  // smoothing moves the same vertices the same way.
+  // The triangles oriented out of the input's interior, each starting at its smallest vertex, in the order of their
+  // sorted vertex triples: the same list whichever side the domain is on (inside, outside and both give the same
+  // surface with other labels), so that the smoothing moves the same vertices the same way.
   static std::vector<std::array<std::size_t, 3> > boundary_triangles(const Tetrahedron_soup<Point>& soup)
   {
     // the larger index is the outside's when the outside is meshed (2 against 1 or 0), else the inside's (1 against 0)
     const bool from_outside = std::find(soup.subdomain_indices.begin(), soup.subdomain_indices.end(),
                                         outside_subdomain_index) != soup.subdomain_indices.end();
-    std::vector<std::pair<std::array<std::size_t, 3>, std::array<std::size_t, 3> > > keyed; // (sorted, oriented)
-    for(const Face_id f : soup_boundary_faces(soup, true))
+    std::vector<std::array<std::size_t, 3> > result;
+    for(const Face_id f : interface_boundary_faces(soup))
     {
       // the face as its larger-index tetrahedron has it, turned out of the interior
       const std::array<std::size_t, 4>& T = soup.tetrahedra[f / 4];
@@ -205,15 +204,8 @@ class Boundary_smoother
       if(from_outside)
         std::swap(t[1], t[2]);
       std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
-      std::array<std::size_t, 3> key = t;
-      std::sort(key.begin(), key.end());
-      keyed.emplace_back(key, t);
+      result.push_back(t);
     }
-    std::sort(keyed.begin(), keyed.end());
-    std::vector<std::array<std::size_t, 3> > result;
-    result.reserve(keyed.size());
-    for(const auto& k : keyed)
-      result.push_back(k.second);
     return result;
   }
 
