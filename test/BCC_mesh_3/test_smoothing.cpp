@@ -179,6 +179,61 @@ TEST(BCC_smoothing, vertices_on_the_box_hull_stay)
   }
 }
 
+// The smoother's boundary faces (interface_boundary_faces, matching only the faces among interface vertices) are
+// those the whole soup's face matching finds between two labels, away from the hull; a corrupted soup gives none.
+TEST(BCC_smoothing, interface_faces_match_the_whole_matching)
+{
+  // three labels (a ball of 2 inside a slab of 1 in 0) reaching the hull, jittered off the lattice
+  Soup soup = test_soups::kuhn_grid(5, [](double x, double y, double z) {
+    const double r2 = (x - 2.5) * (x - 2.5) + (y - 2.5) * (y - 2.5) + (z - 2.5) * (z - 2.5);
+    return r2 < 2.5 ? 2 : x < 3.2 ? 1 : 0;
+  });
+  std::vector<BI::Face_id> expected;
+  {
+    BI::Face_matching matching;
+    std::size_t bad_tet;
+    ASSERT_EQ(matching.run(soup.points.size(), soup.tetrahedra, bad_tet), BI::Face_matching_error::NONE);
+    for(BI::Face_id f = 0; f < matching.opposite.size(); ++f)
+    {
+      const BI::Face_id g = matching.opposite[f];
+      if(g != BI::no_face && soup.subdomain_indices[f / 4] > soup.subdomain_indices[g / 4])
+        expected.push_back(f);
+    }
+  }
+  ASSERT_GT(expected.size(), 50u);
+  EXPECT_EQ(BI::soup_boundary_faces(soup, true), expected);
+  std::vector<BI::Face_id> by_triple = BI::interface_boundary_faces(soup);
+  std::sort(by_triple.begin(), by_triple.end());
+  EXPECT_EQ(by_triple, expected);
+
+  const std::size_t t = expected.front() / 4; // a tetrahedron with a boundary face
+  Soup duplicated = soup;
+  duplicated.tetrahedra.push_back(soup.tetrahedra[t]);
+  duplicated.subdomain_indices.push_back(soup.subdomain_indices[t]);
+  EXPECT_TRUE(BI::interface_boundary_faces(duplicated).empty());
+
+  Soup flipped = soup;
+  std::swap(flipped.tetrahedra[t][0], flipped.tetrahedra[t][1]);
+  EXPECT_TRUE(BI::interface_boundary_faces(flipped).empty());
+
+  // a third tetrahedron on the boundary face, its apex a new point
+  Soup third = soup;
+  const int k = int(expected.front() % 4);
+  const std::array<std::size_t, 4>& T = soup.tetrahedra[t];
+  third.points.emplace_back(2.5, 2.5, 9.);
+  third.tetrahedra.push_back({T[BI::face_vertex(k, 0)], T[BI::face_vertex(k, 1)], T[BI::face_vertex(k, 2)],
+                              third.points.size() - 1});
+  third.subdomain_indices.push_back(0);
+  EXPECT_TRUE(BI::interface_boundary_faces(third).empty());
+
+  Soup out_of_range = soup;
+  out_of_range.tetrahedra[t][2] = soup.points.size();
+  EXPECT_TRUE(BI::interface_boundary_faces(out_of_range).empty());
+  Soup repeated = soup;
+  repeated.tetrahedra[t][3] = repeated.tetrahedra[t][0];
+  EXPECT_TRUE(BI::interface_boundary_faces(repeated).empty());
+}
+
 TEST(BCC_smoothing, zero_iterations_is_no_smoothing)
 {
   const Mesh input = default_surface();
