@@ -162,6 +162,10 @@ class Boundary_smoother
 
   static constexpr std::size_t no_vertex = std::size_t(-1);
 
+  // what a vertex did in an iteration; ONTO_TARGET: moved by the whole step onto its target, a point of the input
+  // that is then its closest point, to rounding, which spares the next iteration that query
+  enum Move : char { STAYED, MOVED, ONTO_TARGET };
+
   struct Pull
   {
     std::size_t vertex;
@@ -177,7 +181,7 @@ class Boundary_smoother
   std::vector<std::vector<std::size_t> > m_levels; // m_vertices by level of the sweep (sweep_levels)
   double m_floor;                                  // the smallest angle no star may go below (floor())
   std::vector<Coord3> m_nearest;          // the input's closest point to each vertex at the last iteration
-  std::vector<char> m_moved;              // whether each vertex moved at the last iteration
+  std::vector<char> m_moved;              // how each vertex moved at the last iteration (Move)
   std::vector<std::size_t> m_pull_hints;  // the boundary triangle nearest to each input vertex at the last pulls()
   // The tree of the first pulls() over the boundary triangles as they were then, kept for the later calls
   // (nearest_now): those move little, and rebuilding the tree cost them more than their few queries.
@@ -751,28 +755,35 @@ public:
         const std::size_t v = m_vertices[i];
         if(m_nearest.empty())
           nearest[v] = input.closest_point(position(v));
-        else // a vertex that did not move keeps its closest point
-          nearest[v] = m_moved[v] ? input.closest_point(position(v), m_nearest[v]) : m_nearest[v];
+        else // a vertex that stayed keeps its closest point, one moved onto its target has that
+          nearest[v] = m_moved[v] == MOVED ? input.closest_point(position(v), m_nearest[v]) : m_nearest[v];
         distance[i] = norm3(sub3(position(v), nearest[v]));
       }
     }, 256);
     const double farthest = distance.empty() ? 0. : *std::max_element(distance.begin(), distance.end());
     const double slack = distance_slack * farthest;
     const std::vector<Pull> pull = pulls(input.vertices(), attraction_distance * m_mean_edge_length);
-    m_moved = vector_in_huge_pages<char>(m_soup.points.size(), 0);
+    m_moved = vector_in_huge_pages<char>(m_soup.points.size(), STAYED);
     for(const std::vector<std::size_t>& level : m_levels)
       parallel_for_blocks(level.size(), [&](std::size_t first, std::size_t last) {
         for(std::size_t i = first; i < last; ++i)
         {
           const std::size_t v = level[i];
+          const Coord3 x = position(v);
           const Coord3* p = pull_of(pull, v);
           // a pull's target is off the input: near_v stands in for the other input point
-          const Coord3 target = p ? add3(position(v), *p) : input.closest_point(normal_fit(v, normals), nearest[v]);
-          m_moved[v] = move(v, nearest[v], p ? nearest[v] : target, target, input, p ? pull_slack * norm3(*p) : slack);
+          const Coord3 target = p ? add3(x, *p) : input.closest_point(normal_fit(v, normals), nearest[v]);
+          if(!move(v, nearest[v], p ? nearest[v] : target, target, input, p ? pull_slack * norm3(*p) : slack))
+            continue;
+          // the whole step lands within rounding of the target (try_step's first trial)
+          const bool onto_target = !p && position(v) == add3(x, sub3(target, x));
+          m_moved[v] = onto_target ? ONTO_TARGET : MOVED;
+          if(onto_target)
+            nearest[v] = target;
         }
       }, 8);
     m_nearest = std::move(nearest);
-    return std::size_t(std::count(m_moved.begin(), m_moved.end(), 1));
+    return m_soup.points.size() - std::size_t(std::count(m_moved.begin(), m_moved.end(), STAYED));
   }
 };
 
