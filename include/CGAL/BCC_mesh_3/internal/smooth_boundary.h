@@ -216,6 +216,7 @@ class Boundary_smoother
   static Adjacency vertex_triangles(const std::size_t n, const std::vector<std::array<std::size_t, 3> >& triangles)
   {
     std::vector<std::array<std::size_t, 2> > pairs;
+    pairs.reserve(3 * triangles.size());
     for(std::size_t t = 0; t < triangles.size(); ++t)
       for(std::size_t v : triangles[t])
         pairs.push_back({v, t});
@@ -334,23 +335,26 @@ class Boundary_smoother
   std::vector<Coord3> filtered_normals(const std::vector<Coord3>& area_normals) const
   {
     std::vector<Coord3> unit(area_normals.size()), filtered(area_normals.size());
+    std::vector<double> length(area_normals.size());
     for(std::size_t f = 0; f < unit.size(); ++f)
     {
-      const double l = norm3(area_normals[f]);
-      unit[f] = (l > 0) ? scale3(1. / l, area_normals[f]) : Coord3{0, 0, 0};
+      length[f] = norm3(area_normals[f]);
+      unit[f] = (length[f] > 0) ? scale3(1. / length[f], area_normals[f]) : Coord3{0, 0, 0};
     }
-    for(std::size_t f = 0; f < unit.size(); ++f)
-    {
-      Coord3 sum{0, 0, 0};
-      for(const std::size_t* g = m_triangle_neighbours.begin(f); g != m_triangle_neighbours.end(f); ++g)
+    parallel_for_blocks(unit.size(), [&](std::size_t first, std::size_t last) {
+      for(std::size_t f = first; f < last; ++f)
       {
-        const double c = dot3(unit[f], unit[*g]) - smoothing_normal_threshold;
-        if(c > 0)
-          sum = add3(sum, scale3(c * c * norm3(area_normals[*g]), unit[*g]));
+        Coord3 sum{0, 0, 0};
+        for(const std::size_t* g = m_triangle_neighbours.begin(f); g != m_triangle_neighbours.end(f); ++g)
+        {
+          const double c = dot3(unit[f], unit[*g]) - smoothing_normal_threshold;
+          if(c > 0)
+            sum = add3(sum, scale3(c * c * length[*g], unit[*g]));
+        }
+        const double l = norm3(sum);
+        filtered[f] = (l > 0) ? scale3(1. / l, sum) : unit[f];
       }
-      const double l = norm3(sum);
-      filtered[f] = (l > 0) ? scale3(1. / l, sum) : unit[f];
-    }
+    });
     return filtered;
   }
 
