@@ -358,28 +358,18 @@ class Boundary_smoother
     return filtered;
   }
 
-  // The pull of the features the mesh misses: for each input vertex q farther than `min_distance` from the
-  // mesh surface, with c its nearest surface point, the corners of the triangle holding c are pulled by
-  // q - c (the translation that would bring c onto q). A corner pulled by several keeps the longest pull (the
-  // first of those as long, relative tie `pull_tie`). Returns the pulled corners only, by increasing index: they
-  // are few, and arrays over all the soup's points would cost it 33 bytes a point. When c lies on an edge or a
-  // vertex, several triangles hold it and the tree returns one of them by rounding: the pulled triangle is the one
-  // of smallest index among those as near to q (relative tie `pull_tie`), so that the choice does not depend on
-  // the input's scale or offset.
-  // Only the input vertices farther than `min_distance` from the triangle that was nearest at the last call
-  // (m_pull_hints) are queried: the others are near enough already, and most are.
   // The largest distance a corner of the kept tree's triangles moved since the tree was built.
   double drift() const
   {
-    double d = 0;
+    double d2 = 0; // sqrt is monotone and correctly rounded: one at the end gives the largest of the distances
     for(std::size_t i = 0; i < m_tree_triangles.size(); ++i)
     {
       const std::array<std::size_t, 3>& t = m_triangles[m_tree_triangle_of[i]];
       for(int j = 0; j < 3; ++j)
-        d = (std::max)(d, std::sqrt(CGAL::to_double(
-                            CGAL::squared_distance(m_tree_triangles[i].vertex(j), m_soup.points[t[std::size_t(j)]]))));
+        d2 = (std::max)(d2, CGAL::to_double(
+                              CGAL::squared_distance(m_tree_triangles[i].vertex(j), m_soup.points[t[std::size_t(j)]])));
     }
-    return d;
+    return std::sqrt(d2);
   }
 
   // The closest point to q on the boundary triangles `now` (`index_of`: position in `now` of each boundary triangle,
@@ -423,6 +413,16 @@ class Boundary_smoother
     return {typename Kernel::Construct_projected_point_3()(now[index_of[best]], q), best};
   }
 
+  // The pull of the features the mesh misses: for each input vertex q farther than `min_distance` from the
+  // mesh surface, with c its nearest surface point, the corners of the triangle holding c are pulled by
+  // q - c (the translation that would bring c onto q). A corner pulled by several keeps the longest pull (the
+  // first of those as long, relative tie `pull_tie`). Returns the pulled corners only, by increasing index: they
+  // are few, and arrays over all the soup's points would cost it 33 bytes a point. When c lies on an edge or a
+  // vertex, several triangles hold it and the tree returns one of them by rounding: the pulled triangle is the one
+  // of smallest index among those as near to q (relative tie `pull_tie`), so that the choice does not depend on
+  // the input's scale or offset.
+  // Only the input vertices farther than `min_distance` from the triangle that was nearest at the last call
+  // (m_pull_hints) are queried: the others are near enough already, and most are.
   std::vector<Pull> pulls(const std::vector<Coord3>& input_vertices, const double min_distance)
   {
     std::vector<Triangle> current;
