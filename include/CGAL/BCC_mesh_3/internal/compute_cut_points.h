@@ -10,6 +10,7 @@
 // crosses several times keeps the crossing nearest to its inside end (see doc/BCC_mesh_3/decisions.md).
 
 #include <CGAL/BCC_mesh_3/internal/build_bcc_lattice.h>
+#include <CGAL/BCC_mesh_3/internal/huge_pages.h>
 #include <CGAL/BCC_mesh_3/internal/parallel.h>
 #include <CGAL/BCC_mesh_3/internal/predicates.h>
 
@@ -67,6 +68,7 @@ void compute_cut_points(const Lattice& lattice, const std::vector<std::int8_t>& 
   parallel_sort(cuts.keys);
   cuts.keys.erase(std::unique(cuts.keys.begin(), cuts.keys.end()), cuts.keys.end());
 
+  reserve_in_huge_pages(cuts.edges, cuts.keys.size());
   cuts.edges.resize(cuts.keys.size());
   parallel_for_blocks(cuts.keys.size(), [&](std::size_t first, std::size_t last) {
     for(std::size_t i = first; i < last; ++i)
