@@ -451,6 +451,66 @@ TEST(GradedLattice, RandomTrees)
   }
 }
 
+// balance_octree's splits and numbering, by its definition: deepest leaves first, each leaf's 18 neighbours in
+// order, each located from the root and split until at most one level coarser, new leaves queued at their depth.
+void balance_by_definition(I::Bcc_octree& t)
+{
+  std::vector<std::vector<std::uint32_t> > by_depth(t.max_depth + 1);
+  for(std::uint32_t c : t.leaves())
+    by_depth[t.cells[c].depth].push_back(c);
+  for(int d = t.max_depth; d >= 2; --d)
+    for(std::size_t i = 0; i < by_depth[d].size(); ++i)
+      for(int dz = -1; dz <= 1; ++dz)
+        for(int dy = -1; dy <= 1; ++dy)
+          for(int dx = -1; dx <= 1; ++dx)
+          {
+            const int nz = (dx != 0) + (dy != 0) + (dz != 0);
+            const I::Octree_cell leaf = t.cells[by_depth[d][i]];
+            if(nz == 0 || nz == 3 || leaf.first_child >= 0)
+              continue;
+            const std::int64_t s = t.cell_size(d);
+            const auto at = [&](int a, int dir) {
+              return std::int64_t(leaf.min[a]) + (dir < 0 ? -1 : dir > 0 ? s : 0);
+            };
+            for(std::int32_t n = t.locate(at(0, dx), at(1, dy), at(2, dz)); n >= 0 && t.cells[n].depth + 1 < d;
+                n = t.locate(at(0, dx), at(1, dy), at(2, dz)))
+            {
+              const std::int32_t first = t.split(std::size_t(n));
+              for(int o = 0; o < 8; ++o)
+                by_depth[t.cells[first].depth].push_back(std::uint32_t(first + o));
+            }
+          }
+}
+
+// The balance searches neighbours from the leaf's ancestors and in parallel; it must split the same cells, in the
+// same order, as the definition.
+TEST(GradedLattice, BalanceSplitsAsItsDefinition)
+{
+  std::mt19937 rng(777);
+  int trials_with_splits = 0;
+  for(int trial = 0; trial < 24; ++trial)
+  {
+    const int depth = 3 + trial % 5;
+    I::Bcc_octree t;
+    I::init_octree(unit_box, depth, t);
+    const std::int64_t n = t.finest_per_side();
+    std::uniform_int_distribution<std::int64_t> pos(0, n - 1);
+    std::uniform_int_distribution<int> dep(1, depth);
+    for(int k = 0; k < 4 + trial; ++k)
+      refine_at(t, pos(rng), pos(rng), pos(rng), dep(rng));
+    I::Bcc_octree reference = t;
+    balance_by_definition(reference);
+    trials_with_splits += reference.cells.size() > t.cells.size();
+    I::balance_octree(t);
+    ASSERT_EQ(t.cells.size(), reference.cells.size()) << "trial " << trial;
+    for(std::size_t c = 0; c < t.cells.size(); ++c)
+      ASSERT_TRUE(t.cells[c].min == reference.cells[c].min && t.cells[c].depth == reference.cells[c].depth &&
+                  t.cells[c].first_child == reference.cells[c].first_child)
+        << "trial " << trial << ", cell " << c;
+  }
+  EXPECT_GE(trials_with_splits, 12);
+}
+
 std::vector<Triangle> read_triangles(const std::string& path, CGAL::Bbox_3& bbox)
 {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -533,6 +593,39 @@ TEST(GradedLattice, DefaultSurface)
 TEST(GradedLattice, Bunny00Depth6) { run_mesh("bunny00", data_dir() + "/meshes/bunny00.off", 6, true); }
 
 TEST(GradedLattice, Bunny00Depth7) { run_mesh("bunny00", data_dir() + "/meshes/bunny00.off", 7, false); }
+
+bool same_cells(const I::Bcc_octree& a, const I::Bcc_octree& b)
+{
+  if(a.cells.size() != b.cells.size())
+    return false;
+  for(std::size_t c = 0; c < a.cells.size(); ++c)
+    if(a.cells[c].min != b.cells[c].min || a.cells[c].depth != b.cells[c].depth ||
+       a.cells[c].first_child != b.cells[c].first_child || a.cells[c].touches_surface != b.cells[c].touches_surface)
+      return false;
+  return true;
+}
+
+// The subtrees refined in parallel and spliced give the cells, numbers included, of one depth-first pass, on
+// one thread or two; so do the balance's parallel searches.
+TEST(GradedLattice, ParallelRefinementIsTheDepthFirstOne)
+{
+  CGAL::Bbox_3 bbox;
+  const std::vector<Triangle> tris = read_triangles(data_dir() + "/meshes/bunny00.off", bbox);
+  ASSERT_FALSE(tris.empty());
+  for(const bool uniform_surface : {false, true})
+  {
+    I::Octree_settings s;
+    s.max_depth = 6;
+    s.uniform_surface = uniform_surface;
+    I::Bcc_octree depth_first, two_levels, one_level;
+    I::with_threads(1, [&] { I::build_octree(tris, bbox, s, depth_first, 0); });
+    I::with_threads(2, [&] { I::build_octree(tris, bbox, s, two_levels); });
+    I::with_threads(2, [&] { I::build_octree(tris, bbox, s, one_level, 1); });
+    EXPECT_GT(depth_first.cells.size(), std::size_t(10000));
+    EXPECT_TRUE(same_cells(depth_first, two_levels)) << "uniform_surface " << uniform_surface;
+    EXPECT_TRUE(same_cells(depth_first, one_level)) << "uniform_surface " << uniform_surface;
+  }
+}
 
 TEST(GradedLattice, UniformSurfaceOption)
 {

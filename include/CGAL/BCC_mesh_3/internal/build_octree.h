@@ -112,8 +112,14 @@ struct Bcc_octree
     const std::int64_t n = finest_per_side();
     if(x < 0 || y < 0 || z < 0 || x >= n || y >= n || z >= n)
       return -1;
-    std::int32_t c = 0;
-    while(cells[c].first_child >= 0)
+    return descend(0, x, y, z, max_depth);
+  }
+
+  // From cell `c`, which contains the finest cell (x, y, z), down to the leaf containing it or to its cell of
+  // depth `depth`, whichever comes first.
+  std::int32_t descend(std::int32_t c, std::int64_t x, std::int64_t y, std::int64_t z, int depth) const
+  {
+    while(cells[c].first_child >= 0 && cells[c].depth < depth)
     {
       const int shift = max_depth - cells[c].depth - 1;
       const int octant = int((x >> shift) & 1) | (int((y >> shift) & 1) << 1) | (int((z >> shift) & 1) << 2);
@@ -198,7 +204,16 @@ inline void balance_octree(Bcc_octree& octree)
   // make cells finer, so a (leaf, direction) whose neighbour is fine enough when the pass starts stays so. The
   // pairs that are not are found in parallel and then handled in the serial order: the same splits, the same
   // cell numbers.
+  // A neighbour's search starts at the deepest ancestor of the leaf that contains it (the highest bit where the
+  // two positions differ gives its depth), not at the root: most neighbours are a step or two away. The serial
+  // pass starts at the too coarse leaf found, which still contains the neighbour if it was split since.
+  struct Unbalanced
+  {
+    std::size_t pair;   // leaf position in its level * 18 + direction
+    std::int32_t start; // the too coarse leaf containing the neighbour when the pass started
+  };
   const std::size_t direction_count = directions.size();
+  const std::int64_t n = octree.finest_per_side();
   for(int d = octree.max_depth; d >= 2; --d)
   {
     const std::vector<std::uint32_t>& level = by_depth[d];
@@ -209,25 +224,48 @@ inline void balance_octree(Bcc_octree& octree)
         p[a] = std::int64_t(octree.cells[c].min[a]) + (dir[a] < 0 ? -1 : (dir[a] > 0 ? s : 0));
       return p;
     };
-    const auto too_coarse = [&](const std::array<std::int64_t, 3>& p) {
-      const std::int32_t n = octree.locate(p[0], p[1], p[2]);
-      return n >= 0 && octree.cells[n].depth + 1 < d ? n : -1;
+    // The leaf of depth below d - 1 containing p, searched from `start`, or -1 if p's cell of depth d - 1 exists.
+    const auto too_coarse = [&](std::int32_t start, const std::array<std::int64_t, 3>& p) {
+      const std::int32_t c = octree.descend(start, p[0], p[1], p[2], d - 1);
+      return octree.cells[c].depth + 1 < d ? c : -1;
     };
-    const std::vector<std::size_t> unbalanced = parallel_gather<std::size_t>(
-      level.size(), [&](std::size_t first, std::size_t last, std::vector<std::size_t>& out) {
+    const std::vector<Unbalanced> unbalanced = parallel_gather<Unbalanced>(
+      level.size(), [&](std::size_t first, std::size_t last, std::vector<Unbalanced>& out) {
+        std::array<std::int32_t, 11> ancestors; // ancestors[k]: the leaf's cell of depth k (max_depth <= 10)
         for(std::size_t i = first; i < last; ++i)
-          if(octree.is_leaf(level[i])) // else split after it was queued
-            for(std::size_t j = 0; j < direction_count; ++j)
-              if(too_coarse(neighbour_point(level[i], directions[j])) >= 0)
-                out.push_back(i * direction_count + j);
+        {
+          const Octree_cell& leaf = octree.cells[level[i]];
+          if(leaf.first_child >= 0) // split after it was queued
+            continue;
+          ancestors[0] = 0;
+          for(int k = 1; k < d; ++k)
+            ancestors[k] = octree.descend(ancestors[k - 1], leaf.min[0], leaf.min[1], leaf.min[2], k);
+          for(std::size_t j = 0; j < direction_count; ++j)
+          {
+            const std::array<std::int64_t, 3> p = neighbour_point(level[i], directions[j]);
+            if((std::min)({p[0], p[1], p[2]}) < 0 || (std::max)({p[0], p[1], p[2]}) >= n)
+              continue;
+            const std::uint64_t differ =
+              std::uint64_t((p[0] ^ leaf.min[0]) | (p[1] ^ leaf.min[1]) | (p[2] ^ leaf.min[2]));
+            int highest_bit = 0;
+            while(differ >> (highest_bit + 1))
+              ++highest_bit;
+            const int common_depth = octree.max_depth - highest_bit - 1;
+            if(common_depth >= d - 1) // p is in the leaf's parent, split
+              continue;
+            const std::int32_t coarse = too_coarse(ancestors[common_depth], p);
+            if(coarse >= 0)
+              out.push_back({i * direction_count + j, coarse});
+          }
+        }
       });
-    for(const std::size_t pair : unbalanced)
+    for(const Unbalanced& u : unbalanced)
     {
       const std::array<std::int64_t, 3> p =
-        neighbour_point(level[pair / direction_count], directions[pair % direction_count]);
-      for(std::int32_t n = too_coarse(p); n >= 0; n = too_coarse(p))
+        neighbour_point(level[u.pair / direction_count], directions[u.pair % direction_count]);
+      for(std::int32_t c = too_coarse(u.start, p); c >= 0; c = too_coarse(c, p))
       {
-        const std::int32_t first = octree.split(std::size_t(n));
+        const std::int32_t first = octree.split(std::size_t(c));
         const int child_depth = octree.cells[first].depth;
         for(int o = 0; o < 8; ++o)
           by_depth[child_depth].push_back(std::uint32_t(first + o));
@@ -357,23 +395,44 @@ struct Refinement
         out.push_back(id);
   }
 
-  // Refines the subtree of `octree`'s cell 0, a leaf whose parent overlaps the triangles `parent_ids`, depth
-  // first: the children of a split cell get the next eight cell numbers, then each child's subtree in turn.
-  void refine(Bcc_octree& octree, const std::vector<std::uint32_t>& parent_ids) const
+  // Refines the subtree of `octree`'s cell 0, a leaf overlapping only triangles of `parent_ids` (its parent's,
+  // or all for the root), as one depth-first pass would: the children of a split cell get the next eight cell
+  // numbers, then each child's subtree in turn. The subtrees of the cells up to `parallel_levels` levels below
+  // cell 0 are refined independently, in parallel, each in an octree of its own, and spliced in that order, so
+  // the cells are numbered the same whatever the threads.
+  template <class Ids>
+  void refine(Bcc_octree& octree, const Ids& parent_ids, int parallel_levels) const
+  {
+    std::vector<std::uint32_t> ids;
+    overlapping(octree.cell_bbox(0), parent_ids, ids);
+    octree.cells[0].touches_surface = !ids.empty();
+    if(!should_split(octree, 0, ids))
+      return;
+    octree.split(0);
+    if(parallel_levels == 0)
+    {
+      refine_children_depth_first(octree, std::move(ids));
+      return;
+    }
+    std::vector<Bcc_octree> subtrees(8, Bcc_octree{octree.origin, octree.cube_side, octree.max_depth, {}});
+    parallel_for_blocks(8, [&](std::size_t first, std::size_t last) {
+      for(std::size_t o = first; o < last; ++o)
+      {
+        subtrees[o].cells.assign(1, octree.cells[1 + o]);
+        refine(subtrees[o], ids, parallel_levels - 1);
+      }
+    }, 1);
+    splice(subtrees, octree);
+  }
+
+  // The depth-first pass below cell 0, just split; `ids`: the triangles overlapping cell 0.
+  void refine_children_depth_first(Bcc_octree& octree, std::vector<std::uint32_t> ids) const
   {
     // candidates[d]: the triangles overlapping the current cell of depth d
     std::vector<std::vector<std::uint32_t> > candidates(std::size_t(octree.max_depth) + 1);
-    const auto visit = [&](std::size_t c, const std::vector<std::uint32_t>& parent) {
-      std::vector<std::uint32_t>& mine = candidates[octree.cells[c].depth];
-      overlapping(octree.cell_bbox(c), parent, mine);
-      octree.cells[c].touches_surface = !mine.empty();
-      return should_split(octree, c, mine);
-    };
-    if(!visit(0, parent_ids))
-      return;
+    candidates[octree.cells[0].depth] = std::move(ids);
     // explicit stack of (cell, next octant to visit)
     std::vector<std::pair<std::uint32_t, int> > stack;
-    octree.split(0);
     stack.emplace_back(0, 0);
     while(!stack.empty())
     {
@@ -385,12 +444,38 @@ struct Refinement
       }
       const std::uint32_t child = std::uint32_t(octree.cells[top.first].first_child + top.second);
       ++top.second;
-      if(visit(child, candidates[octree.cells[child].depth - 1]))
+      std::vector<std::uint32_t>& mine = candidates[octree.cells[child].depth];
+      overlapping(octree.cell_bbox(child), candidates[octree.cells[child].depth - 1], mine);
+      octree.cells[child].touches_surface = !mine.empty();
+      if(should_split(octree, child, mine))
       {
         octree.split(child);
         stack.emplace_back(child, 0);
       }
     }
+  }
+
+  // Appends the cells of the subtrees of `octree`'s children 1-8 below them, in that order.
+  static void splice(const std::vector<Bcc_octree>& subtrees, Bcc_octree& octree)
+  {
+    std::array<std::size_t, 9> end{}; // subtree o's cells but its root end at end[o + 1]
+    end[0] = octree.cells.size();
+    for(std::size_t o = 0; o < 8; ++o)
+      end[o + 1] = end[o] + subtrees[o].cells.size() - 1;
+    octree.cells.resize(end[8]);
+    parallel_for_blocks(8, [&](std::size_t first, std::size_t last) {
+      for(std::size_t o = first; o < last; ++o)
+      {
+        const std::int32_t base = std::int32_t(end[o]) - 1; // local cell k > 0 is cell base + k
+        for(std::size_t k = 0; k < subtrees[o].cells.size(); ++k)
+        {
+          Octree_cell cell = subtrees[o].cells[k];
+          if(cell.first_child >= 0)
+            cell.first_child += base;
+          octree.cells[k == 0 ? 1 + o : std::size_t(base) + k] = cell;
+        }
+      }
+    }, 1);
   }
 };
 
@@ -398,10 +483,12 @@ struct Refinement
 
 // Stage 1 entry point. `triangles` is a range of triangles, each indexable as t[0], t[1], t[2] giving
 // points indexable as p[0], p[1], p[2] (e.g. std::array<std::array<double,3>,3>), so that any
-// oracle can feed it. `bbox` is the input's bounding box. The result is balanced.
+// oracle can feed it. `bbox` is the input's bounding box. The result is balanced. The subtrees of the cells up to
+// `parallel_levels` below the root are refined in parallel; the octree does not depend on it. Two levels, 64
+// subtrees: with the root's 8 only, two threads refined 1.7x faster than one, 1.8x now (bunny00, depth 7).
 template <class TriangleRange>
 void build_octree(const TriangleRange& triangles, const Bbox_3& bbox, const Octree_settings& settings,
-                  Bcc_octree& octree)
+                  Bcc_octree& octree, int parallel_levels = 2)
 {
   using namespace octree_detail;
   init_octree(bbox, settings.max_depth, octree);
@@ -455,40 +542,7 @@ void build_octree(const TriangleRange& triangles, const Bbox_3& bbox, const Octr
   }
 
   const Refinement refinement{tris, settings, octree.cube_side / double(octree.finest_per_side())};
-  std::vector<std::uint32_t> root_candidates;
-  root_candidates.reserve(tris.size());
-  refinement.overlapping(octree.cell_bbox(0), boost::irange(std::uint32_t(0), std::uint32_t(tris.size())),
-                         root_candidates);
-  octree.cells[0].touches_surface = !root_candidates.empty();
-  if(refinement.should_split(octree, 0, root_candidates))
-  {
-    // The root's eight subtrees are refined independently, in parallel, each in an octree of its own, then
-    // spliced in the order of the depth-first refinement: the root's children 1-8, then the descendants of
-    // each child in turn, so the cells are numbered as by one serial depth-first pass whatever the threads.
-    octree.split(0);
-    std::vector<Bcc_octree> subtrees(8, Bcc_octree{octree.origin, octree.cube_side, max_depth, {}});
-    parallel_for_blocks(8, [&](std::size_t first, std::size_t last) {
-      for(std::size_t o = first; o < last; ++o)
-      {
-        subtrees[o].cells.assign(1, octree.cells[1 + o]);
-        refinement.refine(subtrees[o], root_candidates);
-      }
-    }, 1);
-    for(std::size_t o = 0; o < 8; ++o)
-    {
-      const std::int32_t base = std::int32_t(octree.cells.size()) - 1; // local cell k > 0 is cell base + k
-      for(std::size_t k = 0; k < subtrees[o].cells.size(); ++k)
-      {
-        Octree_cell cell = subtrees[o].cells[k];
-        if(cell.first_child >= 0)
-          cell.first_child += base;
-        if(k == 0)
-          octree.cells[1 + o] = cell;
-        else
-          octree.cells.push_back(cell);
-      }
-    }
-  }
+  refinement.refine(octree, boost::irange(std::uint32_t(0), std::uint32_t(tris.size())), parallel_levels);
 
   balance_octree(octree);
 }
