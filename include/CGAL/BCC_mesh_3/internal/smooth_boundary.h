@@ -178,8 +178,10 @@ class Boundary_smoother
   std::vector<std::size_t> m_vertices;                  // boundary vertices, increasing
   Adjacency m_vertex_triangles, m_vertex_tets, m_triangle_neighbours;
   double m_mean_edge_length;
-  std::vector<std::vector<std::size_t> > m_levels; // m_vertices by level of the sweep (sweep_levels)
+  std::vector<std::vector<std::size_t> > m_levels; // positions in m_vertices by level of the sweep (sweep_levels)
   double m_floor;                                  // the smallest angle no star may go below (floor())
+  // Per boundary vertex, by position in m_vertices: arrays over all the soup's points would touch pages for the
+  // many that never move (bunny00 at depth 7: 111k boundary vertices, 310k lattice nodes alone).
   std::vector<Coord3> m_nearest;          // the input's closest point to each vertex at the last iteration
   std::vector<char> m_moved;              // how each vertex moved at the last iteration (Move)
   std::vector<std::size_t> m_pull_hints;  // the boundary triangle nearest to each input vertex at the last pulls()
@@ -667,8 +669,9 @@ class Boundary_smoother
     // 0: not movable, or not reached yet
     std::vector<std::size_t> level = vector_in_huge_pages<std::size_t>(m_soup.points.size(), 0);
     std::vector<std::vector<std::size_t> > levels;
-    for(const std::size_t v : m_vertices)
+    for(std::size_t i = 0; i < m_vertices.size(); ++i)
     {
+      const std::size_t v = m_vertices[i];
       std::size_t l = 0;
       for(const std::size_t* t = m_vertex_tets.begin(v); t != m_vertex_tets.end(v); ++t)
         for(const std::size_t w : m_soup.tetrahedra[*t])
@@ -677,7 +680,7 @@ class Boundary_smoother
       level[v] = l + 1;
       if(levels.size() <= l)
         levels.resize(l + 1);
-      levels[l].push_back(v);
+      levels[l].push_back(i);
     }
     return levels;
   }
@@ -751,43 +754,45 @@ public:
   {
     const std::vector<Coord3> normals = filtered_normals(area_normals());
     // A vertex moves once an iteration, so these closest points still hold when its turn comes.
-    std::vector<Coord3> nearest = vector_in_huge_pages<Coord3>(m_soup.points.size());
+    const bool first_iteration = m_nearest.empty();
+    if(first_iteration)
+      m_nearest.resize(m_vertices.size());
+    std::vector<Coord3>& nearest = m_nearest;
     std::vector<double> distance(m_vertices.size());
     parallel_for_blocks(m_vertices.size(), [&](std::size_t first, std::size_t last) {
       for(std::size_t i = first; i < last; ++i)
       {
         const std::size_t v = m_vertices[i];
-        if(m_nearest.empty())
-          nearest[v] = input.closest_point(position(v));
-        else // a vertex that stayed keeps its closest point, one moved onto its target has that
-          nearest[v] = m_moved[v] == MOVED ? input.closest_point(position(v), m_nearest[v]) : m_nearest[v];
-        distance[i] = norm3(sub3(position(v), nearest[v]));
+        if(first_iteration)
+          nearest[i] = input.closest_point(position(v));
+        else if(m_moved[i] == MOVED) // one that stayed keeps its closest point, one moved onto its target has that
+          nearest[i] = input.closest_point(position(v), nearest[i]);
+        distance[i] = norm3(sub3(position(v), nearest[i]));
       }
     }, 256);
     const double farthest = distance.empty() ? 0. : *std::max_element(distance.begin(), distance.end());
     const double slack = distance_slack * farthest;
     const std::vector<Pull> pull = pulls(input.vertices(), attraction_distance * m_mean_edge_length);
-    m_moved = vector_in_huge_pages<char>(m_soup.points.size(), STAYED);
+    m_moved.assign(m_vertices.size(), STAYED);
     for(const std::vector<std::size_t>& level : m_levels)
       parallel_for_blocks(level.size(), [&](std::size_t first, std::size_t last) {
-        for(std::size_t i = first; i < last; ++i)
+        for(std::size_t k = first; k < last; ++k)
         {
-          const std::size_t v = level[i];
+          const std::size_t i = level[k], v = m_vertices[i];
           const Coord3 x = position(v);
           const Coord3* p = pull_of(pull, v);
           // a pull's target is off the input: near_v stands in for the other input point
-          const Coord3 target = p ? add3(x, *p) : input.closest_point(normal_fit(v, normals), nearest[v]);
-          if(!move(v, nearest[v], p ? nearest[v] : target, target, input, p ? pull_slack * norm3(*p) : slack))
+          const Coord3 target = p ? add3(x, *p) : input.closest_point(normal_fit(v, normals), nearest[i]);
+          if(!move(v, nearest[i], p ? nearest[i] : target, target, input, p ? pull_slack * norm3(*p) : slack))
             continue;
           // the whole step lands within rounding of the target (try_step's first trial)
           const bool onto_target = !p && position(v) == add3(x, sub3(target, x));
-          m_moved[v] = onto_target ? ONTO_TARGET : MOVED;
+          m_moved[i] = onto_target ? ONTO_TARGET : MOVED;
           if(onto_target)
-            nearest[v] = target;
+            nearest[i] = target;
         }
       }, 8);
-    m_nearest = std::move(nearest);
-    return m_soup.points.size() - std::size_t(std::count(m_moved.begin(), m_moved.end(), STAYED));
+    return m_vertices.size() - std::size_t(std::count(m_moved.begin(), m_moved.end(), STAYED));
   }
 };
 
