@@ -205,8 +205,9 @@ inline void balance_octree(Bcc_octree& octree)
   // pairs that are not are found in parallel and then handled in the serial order: the same splits, the same
   // cell numbers.
   // A neighbour's search starts at the deepest ancestor of the leaf that contains it (the highest bit where the
-  // two positions differ gives its depth), not at the root: most neighbours are a step or two away. The serial
-  // pass starts at the too coarse leaf found, which still contains the neighbour if it was split since.
+  // two positions differ gives its depth), not at the root: a face neighbour lies in the leaf's parent for half the
+  // leaves, in its grandparent for a quarter more, and so on. The serial pass starts at the too coarse leaf found,
+  // which still contains the neighbour if it was split since.
   struct Unbalanced
   {
     std::size_t pair;   // leaf position in its level * 18 + direction
