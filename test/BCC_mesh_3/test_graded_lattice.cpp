@@ -434,19 +434,35 @@ TEST(GradedLattice, FinestNextToCoarsest)
   EXPECT_THROW(I::build_graded_bcc_lattice(u, L), std::logic_error);
 }
 
+// An octree over the unit box refined at `refinements` random points to random depths (unbalanced).
+I::Bcc_octree random_tree(std::mt19937& rng, int depth, int refinements)
+{
+  I::Bcc_octree t;
+  I::init_octree(unit_box, depth, t);
+  std::uniform_int_distribution<std::int64_t> pos(0, std::int64_t(t.finest_per_side()) - 1);
+  std::uniform_int_distribution<int> dep(1, depth);
+  for(int k = 0; k < refinements; ++k)
+    refine_at(t, pos(rng), pos(rng), pos(rng), dep(rng));
+  return t;
+}
+
+bool same_cells(const I::Bcc_octree& a, const I::Bcc_octree& b)
+{
+  if(a.cells.size() != b.cells.size())
+    return false;
+  for(std::size_t c = 0; c < a.cells.size(); ++c)
+    if(a.cells[c].min != b.cells[c].min || a.cells[c].depth != b.cells[c].depth ||
+       a.cells[c].first_child != b.cells[c].first_child || a.cells[c].touches_surface != b.cells[c].touches_surface)
+      return false;
+  return true;
+}
+
 TEST(GradedLattice, RandomTrees)
 {
   std::mt19937 rng(12345);
   for(int trial = 0; trial < 12; ++trial)
   {
-    const int depth = 3 + trial % 3;
-    I::Bcc_octree t;
-    I::init_octree(unit_box, depth, t);
-    const std::int64_t n = t.finest_per_side();
-    std::uniform_int_distribution<std::int64_t> pos(0, n - 1);
-    std::uniform_int_distribution<int> dep(1, depth);
-    for(int k = 0; k < 6 + trial; ++k)
-      refine_at(t, pos(rng), pos(rng), pos(rng), dep(rng));
+    I::Bcc_octree t = random_tree(rng, 3 + trial % 3, 6 + trial);
     balance_build_check(t, "random " + std::to_string(trial));
   }
 }
@@ -490,23 +506,12 @@ TEST(GradedLattice, BalanceSplitsAsItsDefinition)
   int trials_with_splits = 0;
   for(int trial = 0; trial < 24; ++trial)
   {
-    const int depth = 3 + trial % 5;
-    I::Bcc_octree t;
-    I::init_octree(unit_box, depth, t);
-    const std::int64_t n = t.finest_per_side();
-    std::uniform_int_distribution<std::int64_t> pos(0, n - 1);
-    std::uniform_int_distribution<int> dep(1, depth);
-    for(int k = 0; k < 4 + trial; ++k)
-      refine_at(t, pos(rng), pos(rng), pos(rng), dep(rng));
+    I::Bcc_octree t = random_tree(rng, 3 + trial % 5, 4 + trial);
     I::Bcc_octree reference = t;
     balance_by_definition(reference);
     trials_with_splits += reference.cells.size() > t.cells.size();
     I::balance_octree(t);
-    ASSERT_EQ(t.cells.size(), reference.cells.size()) << "trial " << trial;
-    for(std::size_t c = 0; c < t.cells.size(); ++c)
-      ASSERT_TRUE(t.cells[c].min == reference.cells[c].min && t.cells[c].depth == reference.cells[c].depth &&
-                  t.cells[c].first_child == reference.cells[c].first_child)
-        << "trial " << trial << ", cell " << c;
+    EXPECT_TRUE(same_cells(t, reference)) << "trial " << trial;
   }
   EXPECT_GE(trials_with_splits, 12);
 }
@@ -593,17 +598,6 @@ TEST(GradedLattice, DefaultSurface)
 TEST(GradedLattice, Bunny00Depth6) { run_mesh("bunny00", data_dir() + "/meshes/bunny00.off", 6, true); }
 
 TEST(GradedLattice, Bunny00Depth7) { run_mesh("bunny00", data_dir() + "/meshes/bunny00.off", 7, false); }
-
-bool same_cells(const I::Bcc_octree& a, const I::Bcc_octree& b)
-{
-  if(a.cells.size() != b.cells.size())
-    return false;
-  for(std::size_t c = 0; c < a.cells.size(); ++c)
-    if(a.cells[c].min != b.cells[c].min || a.cells[c].depth != b.cells[c].depth ||
-       a.cells[c].first_child != b.cells[c].first_child || a.cells[c].touches_surface != b.cells[c].touches_surface)
-      return false;
-  return true;
-}
 
 // The subtrees refined in parallel and spliced give the cells, numbers included, of one depth-first pass, on
 // one thread or two; so do the balance's parallel searches.
