@@ -55,6 +55,7 @@
 #include <cstddef>
 #include <iterator>
 #include <limits>
+#include <numeric>
 #include <utility>
 #include <vector>
 
@@ -237,36 +238,49 @@ class Boundary_smoother
     return Adjacency(soup.points.size(), pairs);
   }
 
-  // the triangles sharing at least a vertex with each triangle (itself included), each once, increasing
+  // The triangles sharing at least a vertex with each triangle (itself included), each once, increasing: the merge of
+  // its corners' rows, increasing since vertex_triangles lists them in triangle order. Counted, then written at
+  // the offsets, in parallel blocks.
   static Adjacency triangle_neighbours(const std::vector<std::array<std::size_t, 3> >& triangles,
                                        const Adjacency& vertex_triangles)
   {
-    std::vector<std::size_t> seen(triangles.size(), triangles.size()); // the last triangle whose ring had it
-    const auto ring = [&](const std::size_t t, std::vector<std::size_t>& out) {
-      for(const std::size_t v : triangles[t])
-        for(const std::size_t* g = vertex_triangles.begin(v); g != vertex_triangles.end(v); ++g)
-          if(seen[*g] != t)
-          {
-            seen[*g] = t;
-            out.push_back(*g);
-          }
+    const auto merge_ring = [&](const std::size_t t, auto&& out) {
+      std::array<const std::size_t*, 3> at, end;
+      for(std::size_t i = 0; i < 3; ++i)
+      {
+        at[i] = vertex_triangles.begin(triangles[t][i]);
+        end[i] = vertex_triangles.end(triangles[t][i]);
+      }
+      for(;;)
+      {
+        const std::size_t none = triangles.size();
+        std::size_t smallest = none;
+        for(std::size_t i = 0; i < 3; ++i)
+          if(at[i] != end[i])
+            smallest = (std::min)(smallest, *at[i]);
+        if(smallest == none)
+          return;
+        out(smallest);
+        for(std::size_t i = 0; i < 3; ++i)
+          if(at[i] != end[i] && *at[i] == smallest)
+            ++at[i];
+      }
     };
     Adjacency result;
-    result.offsets.assign(triangles.size() + 1, 0);
-    std::vector<std::size_t> scratch;
-    for(std::size_t t = 0; t < triangles.size(); ++t)
-    {
-      scratch.clear();
-      ring(t, scratch);
-      result.offsets[t + 1] = result.offsets[t] + scratch.size();
-    }
-    result.items.reserve(result.offsets.back());
-    std::fill(seen.begin(), seen.end(), triangles.size());
-    for(std::size_t t = 0; t < triangles.size(); ++t)
-    {
-      ring(t, result.items);
-      std::sort(result.items.begin() + std::ptrdiff_t(result.offsets[t]), result.items.end());
-    }
+    result.offsets = vector_in_huge_pages<std::size_t>(triangles.size() + 1, 0);
+    parallel_for_blocks(triangles.size(), [&](std::size_t first, std::size_t last) {
+      for(std::size_t t = first; t < last; ++t)
+        merge_ring(t, [&](std::size_t) { ++result.offsets[t + 1]; });
+    });
+    std::partial_sum(result.offsets.begin(), result.offsets.end(), result.offsets.begin());
+    result.items = vector_in_huge_pages<std::size_t>(result.offsets.back());
+    parallel_for_blocks(triangles.size(), [&](std::size_t first, std::size_t last) {
+      for(std::size_t t = first; t < last; ++t)
+      {
+        std::size_t* out = result.items.data() + result.offsets[t];
+        merge_ring(t, [&out](const std::size_t g) { *out++ = g; });
+      }
+    });
     return result;
   }
 
