@@ -22,9 +22,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <random>
 #include <set>
 #include <sstream>
@@ -232,6 +234,80 @@ TEST(BCC_smoothing, interface_faces_match_the_whole_matching)
   Soup repeated = soup;
   repeated.tetrahedra[t][3] = repeated.tetrahedra[t][0];
   EXPECT_TRUE(BI::interface_boundary_faces(repeated).empty());
+}
+
+// The pulls' search (Boundary_corner_tree) finds the nearest triangle, the smallest index among those as near,
+// after the corners moved since the tree was built, whatever the hint; and its first hint is a triangle around the
+// corner that was nearest. Checked against every triangle of a bumpy grid surface with two degenerate triangles.
+TEST(BCC_smoothing, corner_tree_finds_the_nearest_triangle_after_moves)
+{
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const std::size_t n = 24;
+  std::vector<K::Point_3> built;
+  for(std::size_t i = 0; i < n; ++i)
+    for(std::size_t j = 0; j < n; ++j)
+      built.emplace_back(double(i) + 0.3 * u(rng), double(j) + 0.3 * u(rng),
+                         2 * std::sin(0.5 * double(i)) * std::cos(0.4 * double(j)));
+  std::vector<std::array<std::size_t, 3> > triangles;
+  for(std::size_t i = 0; i + 1 < n; ++i)
+    for(std::size_t j = 0; j + 1 < n; ++j)
+    {
+      const std::size_t a = i * n + j, b = a + n, c = a + 1, d = b + 1;
+      triangles.push_back({a, b, d});
+      triangles.push_back({a, d, c});
+    }
+  std::vector<std::array<std::size_t, 2> > pairs;
+  for(std::size_t t = 0; t < triangles.size(); ++t)
+    for(const std::size_t v : triangles[t])
+      pairs.push_back({v, t});
+  const BCC::internal::Adjacency vertex_triangles(built.size(), pairs);
+  const BCC::internal::Boundary_corner_tree<K::Point_3> tree(built, triangles, vertex_triangles);
+
+  std::vector<K::Point_3> points;
+  for(const K::Point_3& p : built)
+    points.emplace_back(p.x() + 0.2 * u(rng), p.y() + 0.2 * u(rng), p.z() + 0.2 * u(rng));
+  points[n + 1] = points[n + 2]; // the two triangles on the edge between them degenerate
+  std::vector<K::Triangle_3> now;
+  std::vector<std::size_t> index_of(triangles.size(), std::size_t(-1));
+  double longest2 = 0;
+  for(std::size_t f = 0; f < triangles.size(); ++f)
+  {
+    const K::Triangle_3 t(points[triangles[f][0]], points[triangles[f][1]], points[triangles[f][2]]);
+    if(t.is_degenerate())
+      continue;
+    index_of[f] = now.size();
+    now.push_back(t);
+    for(int i = 0; i < 3; ++i)
+      longest2 = std::max(longest2, CGAL::squared_distance(t.vertex(i), t.vertex(i + 1)));
+  }
+  ASSERT_EQ(now.size(), triangles.size() - 2);
+  const double reach = std::sqrt(longest2) + tree.drift(points);
+
+  std::uniform_real_distribution<double> in_box(-3, double(n) + 2);
+  for(int k = 0; k < 2000; ++k)
+  {
+    const K::Point_3 q(in_box(rng), in_box(rng), 4 * u(rng));
+    std::size_t nearest = triangles.size();
+    double nearest_d2 = std::numeric_limits<double>::infinity();
+    for(std::size_t f = 0; f < triangles.size(); ++f)
+      if(index_of[f] != std::size_t(-1) && CGAL::squared_distance(q, now[index_of[f]]) < nearest_d2)
+      {
+        nearest = f;
+        nearest_d2 = CGAL::squared_distance(q, now[index_of[f]]);
+      }
+    const std::size_t first = tree.first_hint(q, now, index_of);
+    ASSERT_LT(first, triangles.size());
+    double corner_d2 = std::numeric_limits<double>::infinity(), first_corner_d2 = corner_d2;
+    for(const K::Point_3& p : built)
+      corner_d2 = std::min(corner_d2, CGAL::squared_distance(q, p));
+    for(const std::size_t v : triangles[first])
+      first_corner_d2 = std::min(first_corner_d2, CGAL::squared_distance(q, built[v]));
+    EXPECT_NEAR(first_corner_d2, corner_d2, 1e-12 * corner_d2) << "query " << k;
+    const std::size_t random_hint = index_of[(std::size_t(k) * 7919) % triangles.size()];
+    for(const std::size_t hint : {index_of[first], random_hint})
+      EXPECT_EQ(tree.nearest(q, hint, reach, now, index_of).second, nearest) << "query " << k << ", hint " << hint;
+  }
 }
 
 TEST(BCC_smoothing, zero_iterations_is_no_smoothing)

@@ -45,9 +45,16 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
-#include <CGAL/Bbox_3.h>
+#include <CGAL/Fuzzy_sphere.h>
+#include <CGAL/Kd_tree.h>
 #include <CGAL/Kernel_traits.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Search_traits_adapter.h>
 #include <CGAL/enum.h>
+#include <CGAL/property_map.h>
+
+#include <boost/iterator/counting_iterator.hpp>
 
 #include <algorithm>
 #include <array>
@@ -55,6 +62,7 @@
 #include <cstddef>
 #include <iterator>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <utility>
 #include <vector>
@@ -79,11 +87,6 @@ constexpr double distance_slack = 0.5;
 // it then lies nearer the input than that feature lay from the mesh.
 constexpr double pull_slack = 0.9;
 
-// The first pulls' queries start from the nearest of the first corners of one boundary triangle in this many (a
-// k-d tree over them): a start near the query is enough, and over all the triangles the k-d tree took longer to
-// build than the queries it sped up (bunny00 at depth 7: 0.15 s against 0.006 s for one in 8, the queries 0.09 and
-// 0.10 s).
-constexpr std::size_t pull_hint_sample = 8;
 // Relative difference of distances below which two mesh triangles are equally near an input vertex, or two pulls
 // equally long (rounding, which the input's scale changes, is about 1e-16; an offset of 1e6 rounds the input at
 // 1e-10 of the box, by estimate about 1e-7 of a pull at depth 6, whose pulls are a quarter of a 1/64 cell or more).
@@ -153,6 +156,132 @@ public:
   }
 };
 
+// The boundary triangle nearest to a point, for the pulls: a k-d tree over the triangles' corners as they were when
+// it was built, which stays usable while they move, with the triangles around each corner. Over the corners, not the
+// triangles: a third as many points, and no tree of triangles to build (bunny00 at depth 7: 0.12 s for CGAL's AABB
+// tree over the 222k boundary triangles and its k-d tree, doc/BCC_mesh_3/smoothing.md, "The pulls' search").
+// `now`, `index_of` in the searches: the non-degenerate boundary triangles at the current positions, and the
+// position in `now` of each boundary triangle (none, std::size_t(-1), for a degenerate one).
+template <class Point_3>
+class Boundary_corner_tree
+{
+  using Point = Point_3;
+  using Kernel = typename Kernel_traits<Point>::Kernel;
+  using Triangle = typename Kernel::Triangle_3;
+  using Position_map = typename Pointer_property_map<Point>::const_type;
+  using Traits = Search_traits_adapter<std::size_t, Position_map, Search_traits_3<Kernel> >; // by index in m_positions
+  using Tree = Kd_tree<Traits>;
+  using Nearest_corner = Orthogonal_k_neighbor_search<
+    Traits, Distance_adapter<std::size_t, Position_map, Euclidean_distance<Search_traits_3<Kernel> > > >;
+  static constexpr std::size_t none = std::size_t(-1);
+
+  const std::vector<std::array<std::size_t, 3> >& m_triangles;
+  const Adjacency& m_vertex_triangles; // the triangles around each point, increasing
+  std::vector<std::size_t> m_corners;  // the points that are corners of triangles, increasing
+  std::vector<Point> m_positions;      // their positions when the tree was built
+  Tree m_tree;
+
+  static std::vector<std::size_t> corners(const std::size_t number_of_points, const Adjacency& vertex_triangles)
+  {
+    std::vector<std::size_t> result;
+    for(std::size_t v = 0; v < number_of_points; ++v)
+      if(vertex_triangles.begin(v) != vertex_triangles.end(v))
+        result.push_back(v);
+    return result;
+  }
+  std::vector<Point> positions(const std::vector<Point>& points) const
+  {
+    std::vector<Point> result;
+    result.reserve(m_corners.size());
+    for(const std::size_t v : m_corners)
+      result.push_back(points[v]);
+    return result;
+  }
+  double squared_distance_now(const Point& q, const std::size_t f, const std::vector<Triangle>& now,
+                              const std::vector<std::size_t>& index_of) const
+  {
+    return CGAL::to_double(CGAL::squared_distance(q, now[index_of[f]]));
+  }
+
+public:
+  // `vertex_triangles`: the triangles around each of `points`, increasing
+  Boundary_corner_tree(const std::vector<Point>& points, const std::vector<std::array<std::size_t, 3> >& triangles,
+                       const Adjacency& vertex_triangles)
+    : m_triangles(triangles), m_vertex_triangles(vertex_triangles),
+      m_corners(corners(points.size(), vertex_triangles)), m_positions(positions(points)),
+      m_tree(boost::counting_iterator<std::size_t>(0), boost::counting_iterator<std::size_t>(m_corners.size()),
+             typename Tree::Splitter(), Traits(make_property_map(static_cast<const std::vector<Point>&>(m_positions))))
+  {
+    m_tree.build(); // before the parallel queries, which only read it
+  }
+
+  // The largest distance a corner moved since the tree was built (`points`: the positions now).
+  double drift(const std::vector<Point>& points) const
+  {
+    double d2 = 0; // sqrt is monotone and correctly rounded: one at the end gives the largest of the distances
+    for(std::size_t i = 0; i < m_corners.size(); ++i)
+      d2 = (std::max)(d2, CGAL::to_double(CGAL::squared_distance(m_positions[i], points[m_corners[i]])));
+    return std::sqrt(d2);
+  }
+
+  // A start for nearest(): of the triangles around the corner nearest to q when the tree was built, the nearest now
+  // (the smallest of those as near), or none (the number of triangles) if all are degenerate.
+  std::size_t first_hint(const Point& q, const std::vector<Triangle>& now, const std::vector<std::size_t>& index_of) const
+  {
+    const Nearest_corner search(m_tree, q, 1, 0, true,
+                                typename Nearest_corner::Distance(m_tree.traits().point_property_map()));
+    const std::size_t v = m_corners[search.begin()->first];
+    std::size_t best = m_triangles.size();
+    double best_d2 = std::numeric_limits<double>::infinity();
+    for(const std::size_t* f = m_vertex_triangles.begin(v); f != m_vertex_triangles.end(v); ++f)
+      if(index_of[*f] != none)
+      {
+        const double d2 = squared_distance_now(q, *f, now, index_of);
+        if(d2 < best_d2)
+        {
+          best = *f;
+          best_d2 = d2;
+        }
+      }
+    return best;
+  }
+
+  // The closest point to q on the triangles `now` (not all degenerate) and the triangle holding it, the smallest of
+  // those as near. `hint`: a position in `now`, or none. A point of a triangle within d of q now has the triangle's corners within
+  // d + `reach` of q when the tree was built, `reach` the longest edge of `now` plus the drift, so the nearest
+  // triangle is around the corners the tree finds within the hint's distance plus `reach`.
+  std::pair<Point, std::size_t> nearest(const Point& q, const std::size_t hint, const double reach,
+                                        const std::vector<Triangle>& now, const std::vector<std::size_t>& index_of) const
+  {
+    std::size_t best = m_triangles.size();
+    double best_d2 = std::numeric_limits<double>::infinity();
+    const auto consider = [&](const std::size_t f) {
+      if(index_of[f] == none)
+        return;
+      const double d2 = squared_distance_now(q, f, now, index_of);
+      if(d2 < best_d2 || (d2 == best_d2 && f < best))
+      {
+        best = f;
+        best_d2 = d2;
+      }
+    };
+    if(hint != none)
+    {
+      // 1e-9: the distances' rounding
+      const double r = (std::sqrt(CGAL::to_double(CGAL::squared_distance(q, now[hint]))) + reach) * (1 + 1e-9);
+      std::vector<std::size_t> found;
+      m_tree.search(std::back_inserter(found), Fuzzy_sphere<Traits>(q, r, 0., m_tree.traits()));
+      for(const std::size_t k : found)
+        for(const std::size_t* f = m_vertex_triangles.begin(m_corners[k]); f != m_vertex_triangles.end(m_corners[k]); ++f)
+          consider(*f);
+    }
+    if(best == m_triangles.size()) // no hint, or a `reach` too short to reach the hint's corners: every triangle
+      for(std::size_t f = 0; f < m_triangles.size(); ++f)
+        consider(f);
+    return {typename Kernel::Construct_projected_point_3()(now[index_of[best]], q), best};
+  }
+};
+
 template <class Point_3>
 class Boundary_smoother
 {
@@ -185,13 +314,12 @@ class Boundary_smoother
   // many that never move (bunny00 at depth 7: 111k boundary vertices, 310k lattice nodes alone).
   std::vector<Coord3> m_nearest;          // the input's closest point to each vertex at the last iteration
   std::vector<char> m_moved;              // how each vertex moved at the last iteration (Move)
-  std::vector<std::size_t> m_pull_hints;  // the boundary triangle nearest to each input vertex at the last pulls()
-  // The tree of the first pulls() over the boundary triangles as they were then, kept for the later calls
-  // (nearest_now): those move little, and rebuilding the tree cost them more than their few queries.
-  std::vector<Triangle> m_tree_triangles;      // the non-degenerate boundary triangles then, in the tree
-  std::vector<std::size_t> m_tree_triangle_of; // boundary triangle of each
-  std::vector<std::size_t> m_untreed;          // the boundary triangles that were degenerate then
-  Triangle_tree<Kernel> m_pull_tree;
+  // a boundary triangle near each input vertex: the nearest at the last pulls() that queried the vertex, else its
+  // first hint (Boundary_corner_tree::first_hint)
+  std::vector<std::size_t> m_pull_hints;
+  // built by the first pulls() and kept for the later calls: the corners move little, and rebuilding the tree would
+  // cost those calls more than their few queries
+  std::unique_ptr<Boundary_corner_tree<Point> > m_pull_tree;
 
   // The triangles oriented out of the input's interior, each starting at its smallest vertex, in the order of their
   // sorted vertex triples: the same list whichever side the domain is on (inside, outside and both give the same
@@ -374,79 +502,23 @@ class Boundary_smoother
     return filtered;
   }
 
-  // The largest distance a corner of the kept tree's triangles moved since the tree was built.
-  double drift() const
-  {
-    double d2 = 0; // sqrt is monotone and correctly rounded: one at the end gives the largest of the distances
-    for(std::size_t i = 0; i < m_tree_triangles.size(); ++i)
-    {
-      const std::array<std::size_t, 3>& t = m_triangles[m_tree_triangle_of[i]];
-      for(int j = 0; j < 3; ++j)
-        d2 = (std::max)(d2, CGAL::to_double(
-                              CGAL::squared_distance(m_tree_triangles[i].vertex(j), m_soup.points[t[std::size_t(j)]])));
-    }
-    return std::sqrt(d2);
-  }
-
-  // The closest point to q on the boundary triangles `now` (`index_of`: position in `now` of each boundary triangle,
-  // or none if degenerate) and the boundary triangle holding it, the smallest of those as near; `hint`: a position
-  // in `now`, or none. From the kept tree: a triangle within d of q now was within d + `drift` of it when the tree
-  // was built, so the one nearest now is among those the tree finds within the hint's distance plus `drift`.
-  std::pair<Point, std::size_t> nearest_now(const Point& q, const std::size_t hint, const double drift,
-                                            const std::vector<Triangle>& now,
-                                            const std::vector<std::size_t>& index_of) const
-  {
-    std::size_t best = m_triangles.size();
-    double best_d2 = std::numeric_limits<double>::infinity();
-    const auto consider = [&](const std::size_t f) {
-      if(index_of[f] == std::size_t(-1))
-        return;
-      const double d2 = CGAL::to_double(CGAL::squared_distance(q, now[index_of[f]]));
-      if(d2 < best_d2 || (d2 == best_d2 && f < best))
-      {
-        best = f;
-        best_d2 = d2;
-      }
-    };
-    if(hint == std::size_t(-1)) // no bound: every triangle (boundary triangles of positive tetrahedra never degenerate)
-      for(std::size_t f = 0; f < m_triangles.size(); ++f)
-        consider(f);
-    else
-    {
-      // 1e-9: the distances' rounding; the box is rounded outward
-      const double r = (std::sqrt(CGAL::to_double(CGAL::squared_distance(q, now[hint]))) + drift) * (1 + 1e-9);
-      constexpr double infinity = std::numeric_limits<double>::infinity();
-      const auto below = [&](const int i) { return std::nextafter(CGAL::to_double(q[i]) - r, -infinity); };
-      const auto above = [&](const int i) { return std::nextafter(CGAL::to_double(q[i]) + r, infinity); };
-      std::vector<typename Triangle_tree<Kernel>::Primitive_id> found;
-      m_pull_tree.all_intersected_primitives(Bbox_3(below(0), below(1), below(2), above(0), above(1), above(2)),
-                                             std::back_inserter(found));
-      for(const auto id : found)
-        consider(m_tree_triangle_of[std::size_t(id - m_tree_triangles.cbegin())]);
-      for(const std::size_t f : m_untreed)
-        consider(f);
-    }
-    return {typename Kernel::Construct_projected_point_3()(now[index_of[best]], q), best};
-  }
-
   // The pull of the features the mesh misses: for each input vertex q farther than `min_distance` from the
   // mesh surface, with c its nearest surface point, the corners of the triangle holding c are pulled by
   // q - c (the translation that would bring c onto q). A corner pulled by several keeps the longest pull (the
   // first of those as long, relative tie `pull_tie`). Returns the pulled corners only, by increasing index: they
   // are few, and arrays over all the soup's points would cost it 33 bytes a point. When c lies on an edge or a
-  // vertex, several triangles hold it and the tree returns one of them by rounding: the pulled triangle is the one
-  // of smallest index among those as near to q (relative tie `pull_tie`), so that the choice does not depend on
-  // the input's scale or offset.
-  // Only the input vertices farther than `min_distance` from the triangle that was nearest at the last call
-  // (m_pull_hints) are queried: the others are near enough already, and most are.
+  // vertex, several triangles hold it and rounding decides which is nearest: the pulled triangle is the one of
+  // smallest index among those as near to q (relative tie `pull_tie`), so that the choice does not depend on the
+  // input's scale or offset.
+  // Only the input vertices farther than `min_distance` from their hint (m_pull_hints) are queried: the others are
+  // near enough already, and most are (bunny00 at depth 7: 37,706 input vertices, of which 71 and 55 are queried
+  // at the second and third calls).
   std::vector<Pull> pulls(const std::vector<Coord3>& input_vertices, const double min_distance)
   {
-    std::vector<Triangle> current;
-    std::vector<std::size_t> triangle_of; // boundary triangle of each non-degenerate Triangle
+    std::vector<Triangle> current; // the non-degenerate boundary triangles
     reserve_in_huge_pages(current, m_triangles.size());
-    reserve_in_huge_pages(triangle_of, m_triangles.size());
-    // inverse of triangle_of
-    std::vector<std::size_t> index_of = vector_in_huge_pages(m_triangles.size(), std::size_t(-1));
+    std::vector<std::size_t> index_of = vector_in_huge_pages(m_triangles.size(), std::size_t(-1)); // position in current
+    double longest2 = 0; // of the non-degenerate triangles' edges, the only ones a search considers
     for(std::size_t f = 0; f < m_triangles.size(); ++f)
     {
       const auto& t = m_triangles[f];
@@ -455,7 +527,8 @@ class Boundary_smoother
       {
         index_of[f] = current.size();
         current.push_back(tr);
-        triangle_of.push_back(f);
+        for(int i = 0; i < 3; ++i)
+          longest2 = (std::max)(longest2, CGAL::to_double(CGAL::squared_distance(tr.vertex(i), tr.vertex(i + 1))));
       }
     }
     std::vector<Pull> result;
@@ -464,9 +537,18 @@ class Boundary_smoother
     const auto input_point = [&](const std::size_t i) {
       return Point(input_vertices[i][0], input_vertices[i][1], input_vertices[i][2]);
     };
+    const bool first_call = !m_pull_tree;
+    if(first_call)
+    {
+      m_pull_tree = std::make_unique<Boundary_corner_tree<Point> >(m_soup.points, m_triangles, m_vertex_triangles);
+      m_pull_hints.assign(input_vertices.size(), m_triangles.size());
+      parallel_for_blocks(input_vertices.size(), [&](std::size_t first, std::size_t last) {
+        for(std::size_t i = first; i < last; ++i)
+          m_pull_hints[i] = m_pull_tree->first_hint(input_point(i), current, index_of);
+      }, 256);
+    }
     const auto hint_of = [&](const std::size_t i) {
-      return i < m_pull_hints.size() && m_pull_hints[i] < m_triangles.size() ? index_of[m_pull_hints[i]]
-                                                                           : std::size_t(-1);
+      return m_pull_hints[i] < m_triangles.size() ? index_of[m_pull_hints[i]] : std::size_t(-1);
     };
     const std::vector<std::size_t> far = parallel_gather<std::size_t>(
       input_vertices.size(), [&](std::size_t first, std::size_t last, std::vector<std::size_t>& out) {
@@ -480,50 +562,20 @@ class Boundary_smoother
       });
     if(far.empty())
       return result;
-    // (closest point, boundary triangle) per far vertex: the first call builds the tree on the triangles as they
-    // are and asks it; the later ones ask nearest_now
+    // (closest point, boundary triangle) per far vertex
     std::vector<std::pair<Point, std::size_t> > hits(far.size());
-    const bool fresh = m_pull_tree.empty();
-    if(fresh)
-    {
-      m_tree_triangles.swap(current);
-      m_tree_triangle_of.swap(triangle_of);
-      for(std::size_t f = 0; f < m_triangles.size(); ++f)
-        if(index_of[f] == std::size_t(-1))
-          m_untreed.push_back(f);
-      m_pull_tree.insert(m_tree_triangles.begin(), m_tree_triangles.end());
-      std::vector<typename Triangle_tree<Kernel>::Point_and_primitive_id> sample;
-      for(std::size_t i = 0; i < m_tree_triangles.size(); i += pull_hint_sample)
-        sample.emplace_back(m_tree_triangles[i].vertex(0), m_tree_triangles.cbegin() + std::ptrdiff_t(i));
-      m_pull_tree.accelerate_distance_queries(sample.begin(), sample.end());
-    }
-    const std::vector<Triangle>& triangles = fresh ? m_tree_triangles : current;
-    const double moved = fresh ? 0. : drift();
+    const double reach = std::sqrt(longest2) + (first_call ? 0. : m_pull_tree->drift(m_soup.points));
     parallel_for_blocks(far.size(), [&](std::size_t first, std::size_t last) {
       for(std::size_t k = first; k < last; ++k)
-      {
-        const Point q = input_point(far[k]);
-        const std::size_t h = hint_of(far[k]);
-        if(!fresh)
-        {
-          hits[k] = nearest_now(q, h, moved, triangles, index_of);
-          continue;
-        }
-        const auto hit = (h == std::size_t(-1))
-                           ? m_pull_tree.closest_point_and_primitive(q)
-                           : m_pull_tree.closest_point_and_primitive(q, {triangles[h].vertex(0),
-                                                                         triangles.cbegin() + std::ptrdiff_t(h)});
-        hits[k] = {hit.first, m_tree_triangle_of[std::size_t(hit.second - triangles.cbegin())]};
-      }
+        hits[k] = m_pull_tree->nearest(input_point(far[k]), hint_of(far[k]), reach, current, index_of);
     }, 256);
-    m_pull_hints.resize(input_vertices.size(), m_triangles.size());
     const auto nearest_triangle = [&](const Point& q, const std::size_t hit) {
-      const double d2 = CGAL::to_double(CGAL::squared_distance(q, triangles[index_of[hit]]));
+      const double d2 = CGAL::to_double(CGAL::squared_distance(q, current[index_of[hit]]));
       std::size_t best = hit;
       for(const std::size_t corner : m_triangles[hit])
         for(const std::size_t* f = m_vertex_triangles.begin(corner); f != m_vertex_triangles.end(corner); ++f)
           if(*f < best && index_of[*f] != std::size_t(-1) &&
-             CGAL::to_double(CGAL::squared_distance(q, triangles[index_of[*f]])) <= d2 * (1 + pull_tie))
+             CGAL::to_double(CGAL::squared_distance(q, current[index_of[*f]])) <= d2 * (1 + pull_tie))
             best = *f;
       return best;
     };
