@@ -197,11 +197,28 @@ class Boundary_corner_tree
       result.push_back(points[v]);
     return result;
   }
-  double squared_distance_now(const Point& q, const std::size_t f, const std::vector<Triangle>& now,
-                              const std::vector<std::size_t>& index_of) const
+  // The nearest to a point of the triangles offered so far, the smallest of those as near; degenerate ones are
+  // skipped.
+  struct Nearest_so_far
   {
-    return CGAL::to_double(CGAL::squared_distance(q, now[index_of[f]]));
-  }
+    const Point& q;
+    const std::vector<Triangle>& now;
+    const std::vector<std::size_t>& index_of;
+    std::size_t triangle; // none yet: the number of triangles
+    double d2 = std::numeric_limits<double>::infinity();
+
+    void offer(const std::size_t f)
+    {
+      if(index_of[f] == none)
+        return;
+      const double d = CGAL::to_double(CGAL::squared_distance(q, now[index_of[f]]));
+      if(d < d2 || (d == d2 && f < triangle))
+      {
+        triangle = f;
+        d2 = d;
+      }
+    }
+  };
 
 public:
   // `vertex_triangles`: the triangles around each of `points`, increasing
@@ -226,45 +243,27 @@ public:
 
   // A start for nearest(): of the triangles around the corner nearest to q when the tree was built, the nearest now
   // (the smallest of those as near), or none (the number of triangles) if all are degenerate.
-  std::size_t first_hint(const Point& q, const std::vector<Triangle>& now, const std::vector<std::size_t>& index_of) const
+  std::size_t first_hint(const Point& q, const std::vector<Triangle>& now,
+                         const std::vector<std::size_t>& index_of) const
   {
     const Nearest_corner search(m_tree, q, 1, 0, true,
                                 typename Nearest_corner::Distance(m_tree.traits().point_property_map()));
     const std::size_t v = m_corners[search.begin()->first];
-    std::size_t best = m_triangles.size();
-    double best_d2 = std::numeric_limits<double>::infinity();
+    Nearest_so_far best{q, now, index_of, m_triangles.size()};
     for(const std::size_t* f = m_vertex_triangles.begin(v); f != m_vertex_triangles.end(v); ++f)
-      if(index_of[*f] != none)
-      {
-        const double d2 = squared_distance_now(q, *f, now, index_of);
-        if(d2 < best_d2)
-        {
-          best = *f;
-          best_d2 = d2;
-        }
-      }
-    return best;
+      best.offer(*f);
+    return best.triangle;
   }
 
   // The closest point to q on the triangles `now` (not all degenerate) and the triangle holding it, the smallest of
-  // those as near. `hint`: a position in `now`, or none. A point of a triangle within d of q now has the triangle's corners within
-  // d + `reach` of q when the tree was built, `reach` the longest edge of `now` plus the drift, so the nearest
-  // triangle is around the corners the tree finds within the hint's distance plus `reach`.
+  // those as near. `hint`: a position in `now`, or none. A point of a triangle within d of q now has the triangle's
+  // corners within d + `reach` of q when the tree was built, `reach` the longest edge of `now` plus the drift, so
+  // the nearest triangle is around the corners the tree finds within the hint's distance plus `reach`.
   std::pair<Point, std::size_t> nearest(const Point& q, const std::size_t hint, const double reach,
-                                        const std::vector<Triangle>& now, const std::vector<std::size_t>& index_of) const
+                                        const std::vector<Triangle>& now,
+                                        const std::vector<std::size_t>& index_of) const
   {
-    std::size_t best = m_triangles.size();
-    double best_d2 = std::numeric_limits<double>::infinity();
-    const auto consider = [&](const std::size_t f) {
-      if(index_of[f] == none)
-        return;
-      const double d2 = squared_distance_now(q, f, now, index_of);
-      if(d2 < best_d2 || (d2 == best_d2 && f < best))
-      {
-        best = f;
-        best_d2 = d2;
-      }
-    };
+    Nearest_so_far best{q, now, index_of, m_triangles.size()};
     if(hint != none)
     {
       // 1e-9: the distances' rounding
@@ -272,13 +271,16 @@ public:
       std::vector<std::size_t> found;
       m_tree.search(std::back_inserter(found), Fuzzy_sphere<Traits>(q, r, 0., m_tree.traits()));
       for(const std::size_t k : found)
-        for(const std::size_t* f = m_vertex_triangles.begin(m_corners[k]); f != m_vertex_triangles.end(m_corners[k]); ++f)
-          consider(*f);
+      {
+        const std::size_t v = m_corners[k];
+        for(const std::size_t* f = m_vertex_triangles.begin(v); f != m_vertex_triangles.end(v); ++f)
+          best.offer(*f);
+      }
     }
-    if(best == m_triangles.size()) // no hint, or a `reach` too short to reach the hint's corners: every triangle
+    if(best.triangle == m_triangles.size()) // no hint, or a `reach` too short to reach the hint's corners: all
       for(std::size_t f = 0; f < m_triangles.size(); ++f)
-        consider(f);
-    return {typename Kernel::Construct_projected_point_3()(now[index_of[best]], q), best};
+        best.offer(f);
+    return {typename Kernel::Construct_projected_point_3()(now[index_of[best.triangle]], q), best.triangle};
   }
 };
 
@@ -511,13 +513,14 @@ class Boundary_smoother
   // smallest index among those as near to q (relative tie `pull_tie`), so that the choice does not depend on the
   // input's scale or offset.
   // Only the input vertices farther than `min_distance` from their hint (m_pull_hints) are queried: the others are
-  // near enough already, and most are (bunny00 at depth 7: 37,706 input vertices, of which 71 and 55 are queried
+  // near enough already, and most are (bunny00 at depth 7: 37,706 input vertices, of which 72 and 55 are queried
   // at the second and third calls).
   std::vector<Pull> pulls(const std::vector<Coord3>& input_vertices, const double min_distance)
   {
     std::vector<Triangle> current; // the non-degenerate boundary triangles
     reserve_in_huge_pages(current, m_triangles.size());
-    std::vector<std::size_t> index_of = vector_in_huge_pages(m_triangles.size(), std::size_t(-1)); // position in current
+    // the position in `current` of each boundary triangle
+    std::vector<std::size_t> index_of = vector_in_huge_pages(m_triangles.size(), std::size_t(-1));
     double longest2 = 0; // of the non-degenerate triangles' edges, the only ones a search considers
     for(std::size_t f = 0; f < m_triangles.size(); ++f)
     {
