@@ -196,7 +196,7 @@ const int outward[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
 void check_soup_topology(const Soup& soup, int label)
 {
   const std::size_t m = soup.tetrahedra.size();
-  std::vector<std::array<std::size_t, 4> > sets(soup.tetrahedra);
+  std::vector<Soup::Tetrahedron> sets(soup.tetrahedra);
   for(auto& s : sets)
     std::sort(s.begin(), s.end());
   std::sort(sets.begin(), sets.end());

@@ -221,19 +221,35 @@ TEST(BCC_smoothing, interface_faces_match_the_whole_matching)
   // a third tetrahedron on the boundary face, its apex a new point
   Soup third = soup;
   const int k = int(expected.front() % 4);
-  const std::array<std::size_t, 4>& T = soup.tetrahedra[t];
+  const Soup::Tetrahedron& T = soup.tetrahedra[t];
   third.points.emplace_back(2.5, 2.5, 9.);
   third.tetrahedra.push_back({T[BI::face_vertex(k, 0)], T[BI::face_vertex(k, 1)], T[BI::face_vertex(k, 2)],
-                              third.points.size() - 1});
+                              BCC::Soup_index(third.points.size() - 1)});
   third.subdomain_indices.push_back(0);
   EXPECT_TRUE(BI::interface_boundary_faces(third).empty());
 
   Soup out_of_range = soup;
-  out_of_range.tetrahedra[t][2] = soup.points.size();
+  out_of_range.tetrahedra[t][2] = BCC::Soup_index(soup.points.size());
   EXPECT_TRUE(BI::interface_boundary_faces(out_of_range).empty());
   Soup repeated = soup;
   repeated.tetrahedra[t][3] = repeated.tetrahedra[t][0];
   EXPECT_TRUE(BI::interface_boundary_faces(repeated).empty());
+}
+
+// The rows (Adjacency, built in two passes over the pairs) hold each key's items in the order the pairs come, and an
+// item past 32 bits is refused rather than cut.
+TEST(BCC_smoothing, adjacency_rows_keep_the_order_of_the_pairs)
+{
+  const std::vector<std::array<std::size_t, 2> > pairs = {{2, 5}, {0, 1}, {2, 3}, {0, 7}, {3, 0}, {2, 4}};
+  const BI::Adjacency rows(5, [&](auto&& add) {
+    for(const auto& p : pairs)
+      add(p[0], p[1]);
+  });
+  const std::vector<std::vector<std::size_t> > expected = {{1, 7}, {}, {5, 3, 4}, {0}, {}};
+  for(std::size_t k = 0; k < expected.size(); ++k)
+    EXPECT_EQ(std::vector<std::size_t>(rows.begin(k), rows.end(k)), expected[k]) << "key " << k;
+  EXPECT_EQ(BI::Adjacency::checked((std::size_t(1) << 32) - 1), 0xFFFFFFFFu);
+  EXPECT_THROW(BI::Adjacency::checked(std::size_t(1) << 32), std::length_error);
 }
 
 // The pulls' search (Boundary_corner_tree) finds the nearest triangle, the smallest index among those as near,
@@ -257,32 +273,31 @@ TEST(BCC_smoothing, corner_tree_finds_the_nearest_triangle_after_moves)
       triangles.push_back({a, b, d});
       triangles.push_back({a, d, c});
     }
-  std::vector<std::array<std::size_t, 2> > pairs;
-  for(std::size_t t = 0; t < triangles.size(); ++t)
-    for(const std::size_t v : triangles[t])
-      pairs.push_back({v, t});
-  const BCC::internal::Adjacency vertex_triangles(built.size(), pairs);
+  const BCC::internal::Adjacency vertex_triangles = BI::triangles_around_vertices(built.size(), triangles);
   const BCC::internal::Boundary_corner_tree<K::Point_3> tree(built, triangles, vertex_triangles);
 
   std::vector<K::Point_3> points;
   for(const K::Point_3& p : built)
     points.emplace_back(p.x() + 0.2 * u(rng), p.y() + 0.2 * u(rng), p.z() + 0.2 * u(rng));
   points[n + 1] = points[n + 2]; // the two triangles on the edge between them degenerate
-  std::vector<K::Triangle_3> now;
-  std::vector<std::size_t> index_of(triangles.size(), std::size_t(-1));
+  const BI::Current_triangles<K::Point_3> now(points, triangles);
   double longest2 = 0;
+  std::size_t degenerate = 0;
   for(std::size_t f = 0; f < triangles.size(); ++f)
   {
     const K::Triangle_3 t(points[triangles[f][0]], points[triangles[f][1]], points[triangles[f][2]]);
+    EXPECT_EQ(now.is_degenerate(f), t.is_degenerate()) << f;
     if(t.is_degenerate())
+    {
+      ++degenerate;
       continue;
-    index_of[f] = now.size();
-    now.push_back(t);
+    }
     for(int i = 0; i < 3; ++i)
       longest2 = std::max(longest2, CGAL::squared_distance(t.vertex(i), t.vertex(i + 1)));
   }
-  ASSERT_EQ(now.size(), triangles.size() - 2);
-  const double reach = std::sqrt(longest2) + tree.drift(points);
+  ASSERT_EQ(degenerate, 2u);
+  EXPECT_EQ(now.longest_edge(), std::sqrt(longest2));
+  const double reach = now.longest_edge() + tree.drift(points);
 
   std::uniform_real_distribution<double> in_box(-3, double(n) + 2);
   for(int k = 0; k < 2000; ++k)
@@ -291,12 +306,12 @@ TEST(BCC_smoothing, corner_tree_finds_the_nearest_triangle_after_moves)
     std::size_t nearest = triangles.size();
     double nearest_d2 = std::numeric_limits<double>::infinity();
     for(std::size_t f = 0; f < triangles.size(); ++f)
-      if(index_of[f] != std::size_t(-1) && CGAL::squared_distance(q, now[index_of[f]]) < nearest_d2)
+      if(!now.is_degenerate(f) && CGAL::squared_distance(q, now.triangle(f)) < nearest_d2)
       {
         nearest = f;
-        nearest_d2 = CGAL::squared_distance(q, now[index_of[f]]);
+        nearest_d2 = CGAL::squared_distance(q, now.triangle(f));
       }
-    const std::size_t first = tree.first_hint(q, now, index_of);
+    const std::size_t first = tree.first_hint(q, now);
     ASSERT_LT(first, triangles.size());
     double corner_d2 = std::numeric_limits<double>::infinity(), first_corner_d2 = corner_d2;
     for(const K::Point_3& p : built)
@@ -304,9 +319,9 @@ TEST(BCC_smoothing, corner_tree_finds_the_nearest_triangle_after_moves)
     for(const std::size_t v : triangles[first])
       first_corner_d2 = std::min(first_corner_d2, CGAL::squared_distance(q, built[v]));
     EXPECT_NEAR(first_corner_d2, corner_d2, 1e-12 * corner_d2) << "query " << k;
-    const std::size_t random_hint = index_of[(std::size_t(k) * 7919) % triangles.size()];
-    for(const std::size_t hint : {index_of[first], random_hint})
-      EXPECT_EQ(tree.nearest(q, hint, reach, now, index_of).second, nearest) << "query " << k << ", hint " << hint;
+    const std::size_t random_hint = (std::size_t(k) * 7919) % triangles.size(); // degenerate ones included
+    for(const std::size_t hint : {first, random_hint, std::size_t(-1)})
+      EXPECT_EQ(tree.nearest(q, hint, reach, now).second, nearest) << "query " << k << ", hint " << hint;
   }
 }
 

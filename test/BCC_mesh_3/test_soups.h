@@ -38,7 +38,7 @@ inline Soup kuhn_grid(const int nc, const std::function<int(double, double, doub
         for(const auto& perm : perms)
         {
           int o[3] = {i, j, k};
-          std::array<std::size_t, 4> T;
+          Soup::Tetrahedron T;
           T[0] = id(o[0], o[1], o[2]);
           for(int step = 0; step < 3; ++step)
           {

@@ -98,8 +98,8 @@ Soup five_tet_cube()
   Soup s;
   for(int c = 0; c < 8; ++c)
     s.points.emplace_back(c & 1, (c >> 1) & 1, (c >> 2) & 1);
-  const std::array<std::array<std::size_t, 4>, 5> tets = {{{0, 3, 5, 6}, {1, 0, 3, 5}, {2, 0, 6, 3}, {4, 0, 5, 6}, {7, 3, 6, 5}}};
-  for(std::array<std::size_t, 4> T : tets)
+  const std::array<Soup::Tetrahedron, 5> tets = {{{0, 3, 5, 6}, {1, 0, 3, 5}, {2, 0, 6, 3}, {4, 0, 5, 6}, {7, 3, 6, 5}}};
+  for(Soup::Tetrahedron T : tets)
   {
     if(CGAL::orientation(s.points[T[0]], s.points[T[1]], s.points[T[2]], s.points[T[3]]) != CGAL::POSITIVE)
       std::swap(T[2], T[3]);
@@ -410,7 +410,7 @@ TEST(InvalidSoup, FlatTetrahedron)
 {
   Soup soup = five_tet_cube();
   soup.points.emplace_back(0.5, 0.5, 0); // on the bottom face, in the plane of corners 0, 1, 2
-  soup.tetrahedra.push_back({0, 1, 2, soup.points.size() - 1});
+  soup.tetrahedra.push_back({0, 1, 2, CGAL::BCC_mesh_3::Soup_index(soup.points.size() - 1)});
   soup.subdomain_indices.push_back(0);
   expect_invalid(soup, "is flat");
 }
@@ -426,7 +426,7 @@ TEST(InvalidSoup, DuplicatedTetrahedron)
 TEST(InvalidSoup, DuplicatedTetrahedronWithOtherVertexOrder)
 {
   Soup soup = sphere_grid(2);
-  std::array<std::size_t, 4> T = soup.tetrahedra[200];
+  Soup::Tetrahedron T = soup.tetrahedra[200];
   soup.tetrahedra.push_back({T[1], T[0], T[3], T[2]}); // an even permutation: still positive
   soup.subdomain_indices.push_back(2);
   expect_invalid(soup, "has the same vertices as another tetrahedron");
@@ -437,9 +437,9 @@ TEST(InvalidSoup, TriangleSharedByThreeTetrahedra)
   Soup soup = five_tet_cube();
   // an inner face of the central tetrahedron, shared with a corner tetrahedron; a third tetrahedron
   // on it, with its apex at the center of the cube
-  const std::array<std::size_t, 4> C = soup.tetrahedra[0];
+  const Soup::Tetrahedron C = soup.tetrahedra[0];
   soup.points.emplace_back(0.5, 0.5, 0.5);
-  std::array<std::size_t, 4> T = {C[1], C[2], C[3], soup.points.size() - 1};
+  Soup::Tetrahedron T = {C[1], C[2], C[3], CGAL::BCC_mesh_3::Soup_index(soup.points.size() - 1)};
   if(CGAL::orientation(soup.points[T[0]], soup.points[T[1]], soup.points[T[2]], soup.points[T[3]]) != CGAL::POSITIVE)
     std::swap(T[0], T[1]);
   soup.tetrahedra.push_back(T);
@@ -452,7 +452,7 @@ TEST(InvalidSoup, OverlappingTetrahedraOnOneSide)
   Soup soup = corner_tetrahedron();
   // a second tetrahedron on the same side of the face (1,2,3) as the first one
   soup.points.emplace_back(0.1, 0.1, 0.1);
-  std::array<std::size_t, 4> T = {1, 2, 3, 4};
+  Soup::Tetrahedron T = {1, 2, 3, 4};
   if(CGAL::orientation(soup.points[1], soup.points[2], soup.points[3], soup.points[4]) != CGAL::POSITIVE)
     T = {2, 1, 3, 4};
   soup.tetrahedra.push_back(T);
@@ -463,7 +463,7 @@ TEST(InvalidSoup, OverlappingTetrahedraOnOneSide)
 TEST(InvalidSoup, IndexOutOfRange)
 {
   Soup soup = sphere_grid(2);
-  soup.tetrahedra[5][3] = soup.points.size();
+  soup.tetrahedra[5][3] = CGAL::BCC_mesh_3::Soup_index(soup.points.size());
   expect_invalid(soup, "tetrahedron 5 has vertex index 125 >= 125 points");
 }
 
@@ -561,7 +561,7 @@ TEST(Quality, RegularTetrahedronRadiusRatio)
 {
   Soup soup;
   soup.points = {Point(1, 1, 1), Point(1, -1, -1), Point(-1, 1, -1), Point(-1, -1, 1)};
-  std::array<std::size_t, 4> T = {0, 1, 2, 3};
+  Soup::Tetrahedron T = {0, 1, 2, 3};
   if(CGAL::orientation(soup.points[0], soup.points[1], soup.points[2], soup.points[3]) != CGAL::POSITIVE)
     T = {1, 0, 2, 3};
   soup.tetrahedra = {T};

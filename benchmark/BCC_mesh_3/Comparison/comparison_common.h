@@ -45,6 +45,7 @@ typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef K::Point_3 Point;
 typedef CGAL::Surface_mesh<Point> Mesh;
 typedef CGAL::BCC_mesh_3::Tetrahedron_soup<Point> Soup;
+using CGAL::BCC_mesh_3::Soup_index;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
 // Wall-clock stage times in the order they ran, and the process CPU time they took in all (on a shared machine
@@ -136,7 +137,7 @@ inline bool load_input(const std::string& path, Input& in, std::string& error)
 
 // Adds tetrahedron (a, b, c, d) to `soup` with subdomain index 1, positively oriented (TetGen's and
 // Mesh_3's orientation conventions differ; the metrics count an inverted tetrahedron as flat).
-inline void add_tetrahedron(Soup& soup, std::size_t a, std::size_t b, std::size_t c, std::size_t d)
+inline void add_tetrahedron(Soup& soup, Soup_index a, Soup_index b, Soup_index c, Soup_index d)
 {
   if(CGAL::orientation(soup.points[a], soup.points[b], soup.points[c], soup.points[d]) == CGAL::NEGATIVE)
     std::swap(c, d);
@@ -163,7 +164,7 @@ inline std::vector<std::array<std::size_t, 3> > domain_surface(const Soup& domai
   std::vector<std::array<std::size_t, 3> > triangles;
   for(BI::Face_id f : BI::soup_boundary_faces(domain, false))
   {
-    const std::array<std::size_t, 4>& T = domain.tetrahedra[f / 4];
+    const Soup::Tetrahedron& T = domain.tetrahedra[f / 4];
     const int k = int(f % 4);
     triangles.push_back({T[BI::face_vertex(k, 0)], T[BI::face_vertex(k, 1)], T[BI::face_vertex(k, 2)]});
   }
@@ -195,7 +196,7 @@ inline Metrics measure(const Soup& soup, const Input& in, const bool full)
     return m;
   m.measured = true;
   m.dihedral = CGAL::BCC_mesh_3::dihedral_statistics(domain);
-  for(const std::array<std::size_t, 4>& T : domain.tetrahedra)
+  for(const Soup::Tetrahedron& T : domain.tetrahedra)
   {
     double smallest = 180;
     for(double a : BI::dihedral_angles_deg(BI::to_coord3(domain.points[T[0]]), BI::to_coord3(domain.points[T[1]]),

@@ -55,17 +55,17 @@ void mesh(const Input& in, const double s, const bool optimise, const bool full,
     report.timer.lap("exude");
   }
   Soup soup;
-  boost::unordered_map<Tr::Vertex_handle, std::size_t> id;
+  boost::unordered_map<Tr::Vertex_handle, Soup_index> id;
   const Tr& tr = c3t3.triangulation();
   auto index = [&](const Tr::Vertex_handle v) {
-    const auto r = id.emplace(v, soup.points.size());
+    const auto r = id.emplace(v, Soup_index(soup.points.size()));
     if(r.second)
       soup.points.push_back(tr.geom_traits().construct_point_3_object()(tr.point(v)));
     return r.first->second;
   };
   for(auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c)
   {
-    const std::size_t a = index(c->vertex(0)), b = index(c->vertex(1)), d = index(c->vertex(2)), e = index(c->vertex(3));
+    const Soup_index a = index(c->vertex(0)), b = index(c->vertex(1)), d = index(c->vertex(2)), e = index(c->vertex(3));
     add_tetrahedron(soup, a, b, d, e);
   }
   report.timer.lap("extract");

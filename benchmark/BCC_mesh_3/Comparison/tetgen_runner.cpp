@@ -155,7 +155,7 @@ int run(const Arguments& args, const Input& in, Report& report)
     soup.points.emplace_back(out.pointlist[3 * i], out.pointlist[3 * i + 1], out.pointlist[3 * i + 2]);
   const int* t = out.tetrahedronlist;
   for(int i = 0; i < out.numberoftetrahedra; ++i, t += out.numberofcorners)
-    add_tetrahedron(soup, std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2]), std::size_t(t[3]));
+    add_tetrahedron(soup, Soup_index(t[0]), Soup_index(t[1]), Soup_index(t[2]), Soup_index(t[3]));
   report.timer.lap("extract");
   report.peak_mb = peak_rss_mb();
   report.metrics = measure(soup, in, args.metrics);

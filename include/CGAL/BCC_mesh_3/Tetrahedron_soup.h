@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,15 +28,24 @@ constexpr int inside_subdomain_index = 1;
 constexpr int outside_subdomain_index = 2;
 
 /// \ingroup PkgBCCMesh3Ref
+/// Index of a point of a `Tetrahedron_soup`: 32 bits, like the lattice's node ids. The tetrahedra are the output's
+/// largest array, and 32-bit indices halve it (doc/BCC_mesh_3/decisions.md, "32-bit soup indices"); a mesh with
+/// 2^32 points or more is refused with `std::length_error`.
+using Soup_index = std::uint32_t;
+
+/// \ingroup PkgBCCMesh3Ref
 /// The mesher's output as plain arrays, in \cgal's soup style. The tetrahedra fill the lattice box;
 /// those outside the requested `Domain` carry subdomain index 0.
 template <class Point_3>
 struct Tetrahedron_soup
 {
+  /// four indices into `points`, positively oriented
+  using Tetrahedron = std::array<Soup_index, 4>;
+
   /// vertex coordinates
   std::vector<Point_3> points;
-  /// four indices into `points` per tetrahedron, positively oriented
-  std::vector<std::array<std::size_t, 4> > tetrahedra;
+  /// one `Tetrahedron` per tetrahedron
+  std::vector<Tetrahedron> tetrahedra;
   /// one per tetrahedron: 0 (not in the domain), `inside_subdomain_index` or `outside_subdomain_index`
   std::vector<int> subdomain_indices;
 };

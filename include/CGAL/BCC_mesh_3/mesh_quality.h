@@ -402,7 +402,7 @@ Quality_statistics quality_statistics(const Tetrahedron_soup<Point_3>& soup)
   internal::Quality_accumulator acc;
   for(internal::Face_id f : boundary)
   {
-    const std::array<std::size_t, 4>& T = soup.tetrahedra[f / 4];
+    const std::array<Soup_index, 4>& T = soup.tetrahedra[f / 4];
     const int k = int(f % 4);
     for(int i = 0; i < 3; ++i)
       on_boundary[T[internal::face_vertex(k, i)]] = 1;
@@ -414,7 +414,7 @@ Quality_statistics quality_statistics(const Tetrahedron_soup<Point_3>& soup)
   {
     if(soup.subdomain_indices[t] == 0)
       continue;
-    const std::array<std::size_t, 4>& T = soup.tetrahedra[t];
+    const std::array<Soup_index, 4>& T = soup.tetrahedra[t];
     bool valid = true, is_boundary = false;
     for(std::size_t v : T)
     {
@@ -438,7 +438,7 @@ Dihedral_statistics dihedral_statistics(const Tetrahedron_soup<Point_3>& soup)
   internal::Angle_accumulator acc;
   for(std::size_t t = 0; t < soup.tetrahedra.size() && t < soup.subdomain_indices.size(); ++t)
   {
-    const std::array<std::size_t, 4>& T = soup.tetrahedra[t];
+    const std::array<Soup_index, 4>& T = soup.tetrahedra[t];
     if(soup.subdomain_indices[t] == 0 || (std::max)((std::max)(T[0], T[1]), (std::max)(T[2], T[3])) >= soup.points.size())
       continue;
     acc.add_element();
@@ -457,7 +457,7 @@ double volume(const Tetrahedron_soup<Point_3>& soup, const int index)
   double v = 0;
   for(std::size_t t = 0; t < soup.tetrahedra.size() && t < soup.subdomain_indices.size(); ++t)
   {
-    const std::array<std::size_t, 4>& T = soup.tetrahedra[t];
+    const std::array<Soup_index, 4>& T = soup.tetrahedra[t];
     if(soup.subdomain_indices[t] != index || (std::max)((std::max)(T[0], T[1]), (std::max)(T[2], T[3])) >= soup.points.size())
       continue;
     v += internal::signed_volume(internal::to_coord3(soup.points[T[0]]), internal::to_coord3(soup.points[T[1]]),
@@ -511,7 +511,7 @@ Hausdorff_distances hausdorff_distances(const Tetrahedron_soup<Point_3>& soup, c
     mesh_points.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
   for(internal::Face_id f : internal::soup_boundary_faces(soup, true))
   {
-    const std::array<std::size_t, 4>& T = soup.tetrahedra[f / 4];
+    const std::array<Soup_index, 4>& T = soup.tetrahedra[f / 4];
     const int k = int(f % 4);
     mesh_triangles.push_back({T[internal::face_vertex(k, 0)], T[internal::face_vertex(k, 1)], T[internal::face_vertex(k, 2)]});
   }

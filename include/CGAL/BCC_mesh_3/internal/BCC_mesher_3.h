@@ -35,6 +35,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -147,7 +148,8 @@ class BCC_mesher_3
     end_stage("snap");
 
     start_stage();
-    decompose_stencils(lattice, m_signs, m_cuts, decided, m_oracle, m_settings.domain, soup, m_stats.steiner_points);
+    decompose_stencils(lattice, m_signs, std::move(m_cuts), decided, m_oracle, m_settings.domain, soup,
+                       m_stats.steiner_points);
     end_stage("stencils");
   }
 

@@ -14,6 +14,10 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
 #include <vector>
 
 namespace CGAL {
@@ -23,25 +27,36 @@ namespace internal {
 // items of key k: items[offsets[k]] ... items[offsets[k + 1] - 1], in the order they were added
 struct Adjacency
 {
-  std::vector<std::size_t> offsets, items;
+  // 32 bits: the rows are the smoothing's largest arrays (bunny00 at depth 7: 6.3 million items)
+  using Item = std::uint32_t;
+  std::vector<std::size_t> offsets;
+  std::vector<Item> items;
 
   Adjacency() = default;
-  // `pairs` (key, item) with key < number_of_keys
-  Adjacency(const std::size_t number_of_keys, const std::vector<std::array<std::size_t, 2> >& pairs)
-    : offsets(vector_in_huge_pages<std::size_t>(number_of_keys + 1, 0)),
-      items(vector_in_huge_pages<std::size_t>(pairs.size()))
+  // `for_each_pair(add)` calls add(key, item) for every pair, key < number_of_keys, the same pairs in the same order
+  // each time: it runs twice, to count the rows and then to fill them, so that no list of the pairs is ever stored
+  // (it was the smoothing's largest array: 16 bytes per tetrahedron around a boundary vertex).
+  template <class ForEachPair>
+  Adjacency(const std::size_t number_of_keys, const ForEachPair& for_each_pair)
+    : offsets(vector_in_huge_pages<std::size_t>(number_of_keys + 1, 0))
   {
-    for(const auto& p : pairs)
-      ++offsets[p[0] + 1];
-    for(std::size_t k = 0; k < number_of_keys; ++k)
-      offsets[k + 1] += offsets[k];
-    std::vector<std::size_t> next = vector_in_huge_pages<std::size_t>(number_of_keys);
-    std::copy(offsets.begin(), offsets.end() - 1, next.begin());
-    for(const auto& p : pairs)
-      items[next[p[0]]++] = p[1];
+    for_each_pair([this](const std::size_t key, std::size_t) { ++offsets[key + 1]; });
+    std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+    items = vector_in_huge_pages<Item>(offsets.back());
+    // offsets[key] is the row's next free slot while filling, and ends at the next row's start
+    for_each_pair([this](const std::size_t key, const std::size_t item) { items[offsets[key]++] = checked(item); });
+    std::copy_backward(offsets.begin(), offsets.end() - 1, offsets.end());
+    offsets[0] = 0;
   }
-  const std::size_t* begin(const std::size_t k) const { return items.data() + offsets[k]; }
-  const std::size_t* end(const std::size_t k) const { return items.data() + offsets[k + 1]; }
+  const Item* begin(const std::size_t k) const { return items.data() + offsets[k]; }
+  const Item* end(const std::size_t k) const { return items.data() + offsets[k + 1]; }
+
+  static Item checked(const std::size_t item)
+  {
+    if(item > (std::numeric_limits<Item>::max)())
+      throw std::length_error("more than 2^32 - 1 tetrahedra or triangles to index");
+    return Item(item);
+  }
 };
 
 } // namespace internal

@@ -77,7 +77,7 @@ public:
   bool is_used(std::size_t v) const { return incident_offsets[v + 1] > incident_offsets[v]; }
 
   Face_matching_error run(const std::size_t number_of_points,
-                          const std::vector<std::array<std::size_t, 4> >& tets,
+                          const std::vector<std::array<Soup_index, 4> >& tets,
                           std::size_t& bad_tet)
   {
     bad_tet = 0;
@@ -90,7 +90,7 @@ public:
     incident_offsets.assign(number_of_points + 1, 0);
     for(std::size_t t = 0; t < m; ++t)
     {
-      const std::array<std::size_t, 4>& T = tets[t];
+      const std::array<Soup_index, 4>& T = tets[t];
       for(int j = 0; j < 4; ++j)
       {
         if(T[j] >= number_of_points)
@@ -149,14 +149,14 @@ private:
   };
 
   // Pairs the faces filed under v by sorting them (`local`: scratch space).
-  Face_matching_error pair_faces_filed_under(const std::size_t v, const std::vector<std::array<std::size_t, 4> >& tets,
+  Face_matching_error pair_faces_filed_under(const std::size_t v, const std::vector<std::array<Soup_index, 4> >& tets,
                                              std::vector<Entry>& local, std::size_t& bad_tet)
   {
     local.clear();
     for(std::uint32_t q = incident_offsets[v]; q < incident_offsets[v + 1]; ++q)
     {
       const std::uint32_t t = incident_tets[q];
-      const std::array<std::size_t, 4>& T = tets[t];
+      const std::array<Soup_index, 4>& T = tets[t];
       for(int k = 0; k < 4; ++k)
       {
         if(T[k] == v)
@@ -209,16 +209,16 @@ private:
   }
 
 public:
-  static std::size_t opposite_vertex(const std::vector<std::array<std::size_t, 4> >& tets, Face_id f)
+  static std::size_t opposite_vertex(const std::vector<std::array<Soup_index, 4> >& tets, Face_id f)
   {
     return tets[f / 4][f % 4];
   }
 
   // Orientation of the outward triple of face f, seen as (v, p, q) with v one of its vertices:
   // true iff p > q. Two tetrahedra on opposite sides of a triangle see it with opposite parities.
-  static bool face_parity(const std::vector<std::array<std::size_t, 4> >& tets, Face_id f, std::size_t v)
+  static bool face_parity(const std::vector<std::array<Soup_index, 4> >& tets, Face_id f, std::size_t v)
   {
-    const std::array<std::size_t, 4>& T = tets[f / 4];
+    const std::array<Soup_index, 4>& T = tets[f / 4];
     const int* o = outward_face_vertices[f % 4];
     const std::size_t x = T[o[0]], y = T[o[1]], z = T[o[2]];
     if(x == v) return y > z;
@@ -322,7 +322,7 @@ bool build_c3t3(const Tetrahedron_soup<Point_3>& soup, C3T3& c3t3, bool check_td
   typedef typename C3T3::Index                     Index;
 
   c3t3.clear();
-  const std::vector<std::array<std::size_t, 4> >& tets = soup.tetrahedra;
+  const std::vector<std::array<Soup_index, 4> >& tets = soup.tetrahedra;
   const std::size_t m = tets.size();
   const std::size_t n = soup.points.size();
   if(m == 0 || soup.subdomain_indices.size() != m)
@@ -357,7 +357,7 @@ bool build_c3t3(const Tetrahedron_soup<Point_3>& soup, C3T3& c3t3, bool check_td
     typename Tr::Geom_traits::Orientation_3 orientation = tr.geom_traits().orientation_3_object();
     typename Tr::Geom_traits::Construct_point_3 cp = tr.geom_traits().construct_point_3_object();
     const bool all_positive = all_of_parallel(m, [&](std::size_t t) {
-      const std::array<std::size_t, 4>& T = tets[t];
+      const std::array<Soup_index, 4>& T = tets[t];
       return orientation(cp(vh[T[0]]->point()), cp(vh[T[1]]->point()), cp(vh[T[2]]->point()),
                          cp(vh[T[3]]->point())) == CGAL::POSITIVE;
     });
@@ -372,7 +372,7 @@ bool build_c3t3(const Tetrahedron_soup<Point_3>& soup, C3T3& c3t3, bool check_td
   std::vector<Cell_handle> cells(m);
   for(std::size_t t = 0; t < m; ++t)
   {
-    const std::array<std::size_t, 4>& T = tets[t];
+    const std::array<Soup_index, 4>& T = tets[t];
     cells[t] = tds.create_cell(vh[T[0]], vh[T[1]], vh[T[2]], vh[T[3]]);
   }
   parallel_for_blocks(n, [&](std::size_t first, std::size_t last) {

@@ -26,6 +26,8 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -284,7 +286,7 @@ std::vector<Decided_tet> decide_cut_tets(const Lattice& lattice, const Cut_point
 // lattice order. `d` points at the first entry of `decided` for a tetrahedron at or after `first`.
 template <class Lattice, class Oracle, class Output>
 void decompose_block(const Lattice& lattice, const std::vector<std::int8_t>& signs,
-                     const std::vector<std::size_t>& cut_vertex, const Decided_tet* d, const Oracle& oracle,
+                     const std::vector<Soup_index>& cut_vertex, const Decided_tet* d, const Oracle& oracle,
                      Domain domain, std::size_t first, std::size_t last, Output& out)
 {
   for(std::size_t ti = first; ti < last; ++ti)
@@ -310,7 +312,7 @@ void decompose_block(const Lattice& lattice, const std::vector<std::int8_t>& sig
     while(d->tet < ti)
       ++d;
     CGAL_assertion(d->tet == ti && d->cut);
-    std::array<std::size_t, 11> global;
+    std::array<Soup_index, 11> global;
     for(int i = 0; i < 4; ++i)
       global[i] = tet[i];
     for(int e = 0; e < 6; ++e)
@@ -328,9 +330,10 @@ void decompose_block(const Lattice& lattice, const std::vector<std::int8_t>& sig
 // What decompose_block writes, counted.
 struct Block_size
 {
-  std::size_t tetrahedra = 0, steiner_points = 0;
-  void tetrahedron(const std::array<std::size_t, 4>&, int) { ++tetrahedra; }
-  std::size_t steiner_point(const Coord3&) { return steiner_points++; }
+  std::size_t tetrahedra = 0;
+  Soup_index steiner_points = 0;
+  void tetrahedron(const std::array<Soup_index, 4>&, int) { ++tetrahedra; }
+  Soup_index steiner_point(const Coord3&) { return steiner_points++; }
 };
 
 // decompose_block's output, written into `soup` from the block's offsets.
@@ -338,13 +341,14 @@ template <class Point_3>
 struct Block_writer
 {
   Tetrahedron_soup<Point_3>& soup;
-  std::size_t next_tet, next_point;
-  void tetrahedron(const std::array<std::size_t, 4>& t, int subdomain)
+  std::size_t next_tet;
+  Soup_index next_point;
+  void tetrahedron(const std::array<Soup_index, 4>& t, int subdomain)
   {
     soup.tetrahedra[next_tet] = t;
     soup.subdomain_indices[next_tet++] = subdomain;
   }
-  std::size_t steiner_point(const Coord3& p)
+  Soup_index steiner_point(const Coord3& p)
   {
     soup.points[next_point] = Point_3(p[0], p[1], p[2]);
     return next_point++;
@@ -354,17 +358,19 @@ struct Block_writer
 // Writes the output soup: lattice nodes, then the surviving cut points, then Steiner points, and the tetrahedra
 // in lattice order. `decided` (decide_cut_tets, after any snap re-decided what it changed) holds every
 // tetrahedron still cut. The blocks of lattice tetrahedra are first counted, then written at their offsets, both
-// in parallel: the blocks are fixed, so the soup is the same whatever the threads.
+// in parallel: the blocks are fixed, so the soup is the same whatever the threads. `cuts` is emptied once the cut
+// points are written, before the tetrahedra, the largest array, are allocated (dino at depth 6: 5.1 MB freed).
 template <class Lattice, class Oracle, class Point_3>
 void decompose_stencils(const Lattice& lattice, const std::vector<std::int8_t>& signs,
-                        const Cut_points& cuts, const std::vector<Decided_tet>& decided, const Oracle& oracle,
+                        Cut_points&& cuts, const std::vector<Decided_tet>& decided, const Oracle& oracle,
                         Domain domain, Tetrahedron_soup<Point_3>& soup, std::size_t& steiner_points)
 {
-  std::vector<std::size_t> cut_vertex(cuts.edges.size(), Cut_tet::no_cut);
+  constexpr Soup_index no_vertex = (std::numeric_limits<Soup_index>::max)();
+  std::vector<Soup_index> cut_vertex(cuts.edges.size(), no_vertex);
   std::size_t cut_points = 0;
   for(std::size_t e = 0; e < cuts.edges.size(); ++e)
     if(signs[cuts.edges[e].inside] > 0 && signs[cuts.edges[e].outside] < 0)
-      cut_vertex[e] = lattice.nodes.size() + cut_points++;
+      cut_vertex[e] = Soup_index(lattice.nodes.size() + cut_points++);
 
   const std::size_t n = lattice.tets.size();
   const std::size_t blocks = (n + parallel_grain - 1) / parallel_grain;
@@ -388,30 +394,34 @@ void decompose_stencils(const Lattice& lattice, const std::vector<std::int8_t>& 
     tet_offset[b + 1] = tet_offset[b] + sizes[b].tetrahedra;
     point_offset[b + 1] = point_offset[b] + sizes[b].steiner_points;
   }
+  if(point_offset[blocks] > std::size_t(no_vertex))
+    throw std::length_error("the mesh would have " + std::to_string(point_offset[blocks]) +
+                            " vertices, more than the 2^32 - 1 a Tetrahedron_soup indexes");
   steiner_points = point_offset[blocks] - point_offset[0];
   reserve_in_huge_pages(soup.points, point_offset[blocks]);
-  reserve_in_huge_pages(soup.tetrahedra, tet_offset[blocks]);
-  reserve_in_huge_pages(soup.subdomain_indices, tet_offset[blocks]);
   soup.points.resize(point_offset[blocks]);
-  soup.tetrahedra.resize(tet_offset[blocks]);
-  soup.subdomain_indices.resize(tet_offset[blocks]);
-
   parallel_for_blocks(lattice.nodes.size(), [&](std::size_t first, std::size_t last) {
     for(std::size_t v = first; v < last; ++v)
       soup.points[v] = Point_3(lattice.nodes[v][0], lattice.nodes[v][1], lattice.nodes[v][2]);
   });
   parallel_for_blocks(cuts.edges.size(), [&](std::size_t first, std::size_t last) {
     for(std::size_t e = first; e < last; ++e)
-      if(cut_vertex[e] != Cut_tet::no_cut)
+      if(cut_vertex[e] != no_vertex)
       {
         const Coord3 p = cut_point_coordinates(lattice, cuts.edges[e]);
         soup.points[cut_vertex[e]] = Point_3(p[0], p[1], p[2]);
       }
   });
+  cuts = Cut_points();
+
+  reserve_in_huge_pages(soup.tetrahedra, tet_offset[blocks]);
+  reserve_in_huge_pages(soup.subdomain_indices, tet_offset[blocks]);
+  soup.tetrahedra.resize(tet_offset[blocks]);
+  soup.subdomain_indices.resize(tet_offset[blocks]);
   parallel_for_blocks(blocks, [&](std::size_t first, std::size_t last) {
     for(std::size_t b = first; b < last; ++b)
     {
-      Block_writer<Point_3> out{soup, tet_offset[b], point_offset[b]};
+      Block_writer<Point_3> out{soup, tet_offset[b], Soup_index(point_offset[b])};
       decompose_block(lattice, signs, cut_vertex, first_decided[b], oracle, domain, b * parallel_grain, block_end(b),
                       out);
     }

@@ -156,18 +156,66 @@ public:
   }
 };
 
+// The triangles around each of `n` points, increasing.
+inline Adjacency triangles_around_vertices(const std::size_t n, const std::vector<std::array<std::size_t, 3> >& triangles)
+{
+  return Adjacency(n, [&](auto&& add) {
+    for(std::size_t t = 0; t < triangles.size(); ++t)
+      for(std::size_t v : triangles[t])
+        add(v, t);
+  });
+}
+
+// The boundary triangles at the points' positions now, each built when asked for (a list of them cost the pulls 80
+// bytes a triangle at every call), the degenerate ones marked: the searches skip them.
+template <class Point_3>
+class Current_triangles
+{
+  using Triangle = typename Kernel_traits<Point_3>::Kernel::Triangle_3;
+  const std::vector<Point_3>& m_points;
+  const std::vector<std::array<std::size_t, 3> >& m_triangles;
+  std::vector<char> m_degenerate;
+  bool m_all_degenerate = true;
+  double m_longest_edge = 0;
+
+public:
+  Current_triangles(const std::vector<Point_3>& points, const std::vector<std::array<std::size_t, 3> >& triangles)
+    : m_points(points), m_triangles(triangles), m_degenerate(triangles.size(), 0)
+  {
+    double longest2 = 0;
+    for(std::size_t f = 0; f < triangles.size(); ++f)
+    {
+      const Triangle t = triangle(f);
+      m_degenerate[f] = t.is_degenerate();
+      if(m_degenerate[f])
+        continue;
+      m_all_degenerate = false;
+      for(int i = 0; i < 3; ++i)
+        longest2 = (std::max)(longest2, CGAL::to_double(CGAL::squared_distance(t.vertex(i), t.vertex(i + 1))));
+    }
+    m_longest_edge = std::sqrt(longest2);
+  }
+
+  Triangle triangle(const std::size_t f) const
+  {
+    return Triangle(m_points[m_triangles[f][0]], m_points[m_triangles[f][1]], m_points[m_triangles[f][2]]);
+  }
+  bool is_degenerate(const std::size_t f) const { return m_degenerate[f] != 0; }
+  bool all_degenerate() const { return m_all_degenerate; }
+  // of the triangles that are not degenerate, the only ones a search considers
+  double longest_edge() const { return m_longest_edge; }
+};
+
 // The boundary triangle nearest to a point, for the pulls: a k-d tree over the triangles' corners as they were when
 // it was built, which stays usable while they move, with the triangles around each corner. Over the corners, not the
 // triangles: a third as many points, and no tree of triangles to build (bunny00 at depth 7: 0.12 s for CGAL's AABB
 // tree over the 222k boundary triangles and its k-d tree, doc/BCC_mesh_3/smoothing.md, "The pulls' search").
-// `now`, `index_of` in the searches: the non-degenerate boundary triangles at the current positions, and the
-// position in `now` of each boundary triangle (none, std::size_t(-1), for a degenerate one).
+// `now` in the searches: the triangles at the current positions.
 template <class Point_3>
 class Boundary_corner_tree
 {
   using Point = Point_3;
   using Kernel = typename Kernel_traits<Point>::Kernel;
-  using Triangle = typename Kernel::Triangle_3;
   using Position_map = typename Pointer_property_map<Point>::const_type;
   using Traits = Search_traits_adapter<std::size_t, Position_map, Search_traits_3<Kernel> >; // by index in m_positions
   using Tree = Kd_tree<Traits>;
@@ -202,16 +250,15 @@ class Boundary_corner_tree
   struct Nearest_so_far
   {
     const Point& q;
-    const std::vector<Triangle>& now;
-    const std::vector<std::size_t>& index_of;
+    const Current_triangles<Point>& now;
     std::size_t triangle; // none yet: the number of triangles
     double d2 = std::numeric_limits<double>::infinity();
 
     void offer(const std::size_t f)
     {
-      if(index_of[f] == none)
+      if(now.is_degenerate(f))
         return;
-      const double d = CGAL::to_double(CGAL::squared_distance(q, now[index_of[f]]));
+      const double d = CGAL::to_double(CGAL::squared_distance(q, now.triangle(f)));
       if(d < d2 || (d == d2 && f < triangle))
       {
         triangle = f;
@@ -243,44 +290,44 @@ public:
 
   // A start for nearest(): of the triangles around the corner nearest to q when the tree was built, the nearest now
   // (the smallest of those as near), or none (the number of triangles) if all are degenerate.
-  std::size_t first_hint(const Point& q, const std::vector<Triangle>& now,
-                         const std::vector<std::size_t>& index_of) const
+  std::size_t first_hint(const Point& q, const Current_triangles<Point>& now) const
   {
     const Nearest_corner search(m_tree, q, 1, 0, true,
                                 typename Nearest_corner::Distance(m_tree.traits().point_property_map()));
     const std::size_t v = m_corners[search.begin()->first];
-    Nearest_so_far best{q, now, index_of, m_triangles.size()};
-    for(const std::size_t* f = m_vertex_triangles.begin(v); f != m_vertex_triangles.end(v); ++f)
+    Nearest_so_far best{q, now, m_triangles.size()};
+    for(const Adjacency::Item* f = m_vertex_triangles.begin(v); f != m_vertex_triangles.end(v); ++f)
       best.offer(*f);
     return best.triangle;
   }
 
   // The closest point to q on the triangles `now` (not all degenerate) and the triangle holding it, the smallest of
-  // those as near. `hint`: a position in `now`, or none. A point of a triangle within d of q now has the triangle's
-  // corners within d + `reach` of q when the tree was built, `reach` the longest edge of `now` plus the drift, so
-  // the nearest triangle is around the corners the tree finds within the hint's distance plus `reach`.
+  // those as near. `hint`: a triangle, or none (a degenerate one counts as none). A point of a triangle within d of
+  // q now has the triangle's corners within d + `reach` of q when the tree was built, `reach` the longest edge of
+  // `now` plus the drift, so the nearest triangle is around the corners the tree finds within the hint's distance
+  // plus `reach`.
   std::pair<Point, std::size_t> nearest(const Point& q, const std::size_t hint, const double reach,
-                                        const std::vector<Triangle>& now,
-                                        const std::vector<std::size_t>& index_of) const
+                                        const Current_triangles<Point>& now) const
   {
-    Nearest_so_far best{q, now, index_of, m_triangles.size()};
-    if(hint != none)
+    Nearest_so_far best{q, now, m_triangles.size()};
+    if(hint != none && !now.is_degenerate(hint))
     {
       // 1e-9: the distances' rounding
-      const double r = (std::sqrt(CGAL::to_double(CGAL::squared_distance(q, now[hint]))) + reach) * (1 + 1e-9);
+      const double r =
+        (std::sqrt(CGAL::to_double(CGAL::squared_distance(q, now.triangle(hint)))) + reach) * (1 + 1e-9);
       std::vector<std::size_t> found;
       m_tree.search(std::back_inserter(found), Fuzzy_sphere<Traits>(q, r, 0., m_tree.traits()));
       for(const std::size_t k : found)
       {
         const std::size_t v = m_corners[k];
-        for(const std::size_t* f = m_vertex_triangles.begin(v); f != m_vertex_triangles.end(v); ++f)
+        for(const Adjacency::Item* f = m_vertex_triangles.begin(v); f != m_vertex_triangles.end(v); ++f)
           best.offer(*f);
       }
     }
     if(best.triangle == m_triangles.size()) // no hint, or a `reach` too short to reach the hint's corners: all
       for(std::size_t f = 0; f < m_triangles.size(); ++f)
         best.offer(f);
-    return {typename Kernel::Construct_projected_point_3()(now[index_of[best.triangle]], q), best.triangle};
+    return {typename Kernel::Construct_projected_point_3()(now.triangle(best.triangle), q), best.triangle};
   }
 };
 
@@ -290,7 +337,6 @@ class Boundary_smoother
   using Point = Point_3;
   using Kernel = typename Kernel_traits<Point>::Kernel;
   using Orientation_3 = typename Kernel::Orientation_3;
-  using Triangle = typename Kernel::Triangle_3;
 
   static constexpr std::size_t no_vertex = std::size_t(-1);
 
@@ -335,7 +381,7 @@ class Boundary_smoother
     for(const Face_id f : interface_boundary_faces(soup))
     {
       // the face as its larger-index tetrahedron has it, turned out of the interior
-      const std::array<std::size_t, 4>& T = soup.tetrahedra[f / 4];
+      const std::array<Soup_index, 4>& T = soup.tetrahedra[f / 4];
       const int k = int(f % 4);
       std::array<std::size_t, 3> t = {T[face_vertex(k, 0)], T[face_vertex(k, 1)], T[face_vertex(k, 2)]};
       if(from_outside)
@@ -346,26 +392,15 @@ class Boundary_smoother
     return result;
   }
 
-  static Adjacency vertex_triangles(const std::size_t n, const std::vector<std::array<std::size_t, 3> >& triangles)
-  {
-    std::vector<std::array<std::size_t, 2> > pairs;
-    pairs.reserve(3 * triangles.size());
-    for(std::size_t t = 0; t < triangles.size(); ++t)
-      for(std::size_t v : triangles[t])
-        pairs.push_back({v, t});
-    return Adjacency(n, pairs);
-  }
-
   // the tetrahedra around each boundary vertex (a vertex with boundary triangles)
   static Adjacency vertex_tets(const Tetrahedron_soup<Point>& soup, const Adjacency& vertex_triangles)
   {
-    std::vector<std::array<std::size_t, 2> > pairs;
-    reserve_in_huge_pages(pairs, 4 * soup.tetrahedra.size()); // an upper bound: only what is used is touched
-    for(std::size_t t = 0; t < soup.tetrahedra.size(); ++t)
-      for(std::size_t v : soup.tetrahedra[t])
-        if(vertex_triangles.begin(v) != vertex_triangles.end(v))
-          pairs.push_back({v, t});
-    return Adjacency(soup.points.size(), pairs);
+    return Adjacency(soup.points.size(), [&](auto&& add) {
+      for(std::size_t t = 0; t < soup.tetrahedra.size(); ++t)
+        for(std::size_t v : soup.tetrahedra[t])
+          if(vertex_triangles.begin(v) != vertex_triangles.end(v))
+            add(v, t);
+    });
   }
 
   // The triangles sharing at least a vertex with each triangle (itself included), each once, increasing: the merge of
@@ -375,7 +410,7 @@ class Boundary_smoother
                                        const Adjacency& vertex_triangles)
   {
     const auto merge_ring = [&](const std::size_t t, auto&& out) {
-      std::array<const std::size_t*, 3> at, end;
+      std::array<const Adjacency::Item*, 3> at, end;
       for(std::size_t i = 0; i < 3; ++i)
       {
         at[i] = vertex_triangles.begin(triangles[t][i]);
@@ -387,7 +422,7 @@ class Boundary_smoother
         std::size_t smallest = none;
         for(std::size_t i = 0; i < 3; ++i)
           if(at[i] != end[i])
-            smallest = (std::min)(smallest, *at[i]);
+            smallest = (std::min)(smallest, std::size_t(*at[i]));
         if(smallest == none)
           return;
         out(smallest);
@@ -403,12 +438,12 @@ class Boundary_smoother
         merge_ring(t, [&](std::size_t) { ++result.offsets[t + 1]; });
     });
     std::partial_sum(result.offsets.begin(), result.offsets.end(), result.offsets.begin());
-    result.items = vector_in_huge_pages<std::size_t>(result.offsets.back());
+    result.items = vector_in_huge_pages<Adjacency::Item>(result.offsets.back());
     parallel_for_blocks(triangles.size(), [&](std::size_t first, std::size_t last) {
       for(std::size_t t = first; t < last; ++t)
       {
-        std::size_t* out = result.items.data() + result.offsets[t];
-        merge_ring(t, [&out](const std::size_t g) { *out++ = g; });
+        Adjacency::Item* out = result.items.data() + result.offsets[t];
+        merge_ring(t, [&out](const std::size_t g) { *out++ = Adjacency::checked(g); });
       }
     });
     return result;
@@ -447,7 +482,7 @@ class Boundary_smoother
   double star_min_angle(const std::size_t v, const Coord3& x, const double enough = -1, const std::size_t first = 0,
                         std::size_t* smallest_at = nullptr) const
   {
-    const std::size_t* star = m_vertex_tets.begin(v);
+    const Adjacency::Item* star = m_vertex_tets.begin(v);
     const std::size_t n = std::size_t(m_vertex_tets.end(v) - star);
     double result = 180, cos_result = -1; // cos_result: what min_dihedral_angle_deg_capped needs to skip tetrahedra
     for(std::size_t k = 0; k < n; ++k)
@@ -478,20 +513,21 @@ class Boundary_smoother
     return n;
   }
 
-  std::vector<Coord3> filtered_normals(const std::vector<Coord3>& area_normals) const
+  // `unit`: the area normals, made unit in place
+  std::vector<Coord3> filtered_normals(std::vector<Coord3> unit) const
   {
-    std::vector<Coord3> unit(area_normals.size()), filtered(area_normals.size());
-    std::vector<double> length(area_normals.size());
+    std::vector<Coord3> filtered(unit.size());
+    std::vector<double> length(unit.size());
     for(std::size_t f = 0; f < unit.size(); ++f)
     {
-      length[f] = norm3(area_normals[f]);
-      unit[f] = (length[f] > 0) ? scale3(1. / length[f], area_normals[f]) : Coord3{0, 0, 0};
+      length[f] = norm3(unit[f]);
+      unit[f] = (length[f] > 0) ? scale3(1. / length[f], unit[f]) : Coord3{0, 0, 0};
     }
     parallel_for_blocks(unit.size(), [&](std::size_t first, std::size_t last) {
       for(std::size_t f = first; f < last; ++f)
       {
         Coord3 sum{0, 0, 0};
-        for(const std::size_t* g = m_triangle_neighbours.begin(f); g != m_triangle_neighbours.end(f); ++g)
+        for(const Adjacency::Item* g = m_triangle_neighbours.begin(f); g != m_triangle_neighbours.end(f); ++g)
         {
           const double c = dot3(unit[f], unit[*g]) - smoothing_normal_threshold;
           if(c > 0)
@@ -517,25 +553,9 @@ class Boundary_smoother
   // at the second and third calls).
   std::vector<Pull> pulls(const std::vector<Coord3>& input_vertices, const double min_distance)
   {
-    std::vector<Triangle> current; // the non-degenerate boundary triangles
-    reserve_in_huge_pages(current, m_triangles.size());
-    // the position in `current` of each boundary triangle
-    std::vector<std::size_t> index_of = vector_in_huge_pages(m_triangles.size(), std::size_t(-1));
-    double longest2 = 0; // of the non-degenerate triangles' edges, the only ones a search considers
-    for(std::size_t f = 0; f < m_triangles.size(); ++f)
-    {
-      const auto& t = m_triangles[f];
-      const Triangle tr(m_soup.points[t[0]], m_soup.points[t[1]], m_soup.points[t[2]]);
-      if(!tr.is_degenerate())
-      {
-        index_of[f] = current.size();
-        current.push_back(tr);
-        for(int i = 0; i < 3; ++i)
-          longest2 = (std::max)(longest2, CGAL::to_double(CGAL::squared_distance(tr.vertex(i), tr.vertex(i + 1))));
-      }
-    }
+    const Current_triangles<Point> now(m_soup.points, m_triangles);
     std::vector<Pull> result;
-    if(current.empty())
+    if(now.all_degenerate())
       return result;
     const auto input_point = [&](const std::size_t i) {
       return Point(input_vertices[i][0], input_vertices[i][1], input_vertices[i][2]);
@@ -547,11 +567,12 @@ class Boundary_smoother
       m_pull_hints.assign(input_vertices.size(), m_triangles.size());
       parallel_for_blocks(input_vertices.size(), [&](std::size_t first, std::size_t last) {
         for(std::size_t i = first; i < last; ++i)
-          m_pull_hints[i] = m_pull_tree->first_hint(input_point(i), current, index_of);
+          m_pull_hints[i] = m_pull_tree->first_hint(input_point(i), now);
       }, 256);
     }
     const auto hint_of = [&](const std::size_t i) {
-      return m_pull_hints[i] < m_triangles.size() ? index_of[m_pull_hints[i]] : std::size_t(-1);
+      const std::size_t h = m_pull_hints[i];
+      return h < m_triangles.size() && !now.is_degenerate(h) ? h : std::size_t(-1);
     };
     const std::vector<std::size_t> far = parallel_gather<std::size_t>(
       input_vertices.size(), [&](std::size_t first, std::size_t last, std::vector<std::size_t>& out) {
@@ -559,7 +580,7 @@ class Boundary_smoother
         {
           const std::size_t h = hint_of(i);
           if(h == std::size_t(-1) ||
-             std::sqrt(CGAL::to_double(CGAL::squared_distance(input_point(i), current[h]))) > min_distance)
+             std::sqrt(CGAL::to_double(CGAL::squared_distance(input_point(i), now.triangle(h)))) > min_distance)
             out.push_back(i);
         }
       });
@@ -567,18 +588,18 @@ class Boundary_smoother
       return result;
     // (closest point, boundary triangle) per far vertex
     std::vector<std::pair<Point, std::size_t> > hits(far.size());
-    const double reach = std::sqrt(longest2) + (first_call ? 0. : m_pull_tree->drift(m_soup.points));
+    const double reach = now.longest_edge() + (first_call ? 0. : m_pull_tree->drift(m_soup.points));
     parallel_for_blocks(far.size(), [&](std::size_t first, std::size_t last) {
       for(std::size_t k = first; k < last; ++k)
-        hits[k] = m_pull_tree->nearest(input_point(far[k]), hint_of(far[k]), reach, current, index_of);
+        hits[k] = m_pull_tree->nearest(input_point(far[k]), hint_of(far[k]), reach, now);
     }, 256);
     const auto nearest_triangle = [&](const Point& q, const std::size_t hit) {
-      const double d2 = CGAL::to_double(CGAL::squared_distance(q, current[index_of[hit]]));
+      const double d2 = CGAL::to_double(CGAL::squared_distance(q, now.triangle(hit)));
       std::size_t best = hit;
       for(const std::size_t corner : m_triangles[hit])
-        for(const std::size_t* f = m_vertex_triangles.begin(corner); f != m_vertex_triangles.end(corner); ++f)
-          if(*f < best && index_of[*f] != std::size_t(-1) &&
-             CGAL::to_double(CGAL::squared_distance(q, current[index_of[*f]])) <= d2 * (1 + pull_tie))
+        for(const Adjacency::Item* f = m_vertex_triangles.begin(corner); f != m_vertex_triangles.end(corner); ++f)
+          if(*f < best && !now.is_degenerate(*f) &&
+             CGAL::to_double(CGAL::squared_distance(q, now.triangle(*f))) <= d2 * (1 + pull_tie))
             best = *f;
       return best;
     };
@@ -628,10 +649,10 @@ class Boundary_smoother
     Coord3 lowest{infinity, infinity, infinity}, highest{-infinity, -infinity, -infinity};
     const double upper = smallest + angle_tie_deg;
     const double cos_upper = std::cos(upper * (3.14159265358979323846 / 180.));
-    for(const std::size_t* t = m_vertex_tets.begin(v); t != m_vertex_tets.end(v); ++t)
+    for(const Adjacency::Item* t = m_vertex_tets.begin(v); t != m_vertex_tets.end(v); ++t)
     {
       const std::array<Coord3, 4> c = corners(*t, v, x);
-      const std::array<std::size_t, 4>& tet = m_soup.tetrahedra[*t];
+      const std::array<Soup_index, 4>& tet = m_soup.tetrahedra[*t];
       const int corner = int(std::find(tet.begin(), tet.end(), v) - tet.begin());
       const Tet_normals<double> normals = tet_normals<double>(c[0], c[1], c[2], c[3]);
       for_each_dihedral_angle_up_to(normals, upper, cos_upper, [&](const int e, double) {
@@ -720,7 +741,7 @@ class Boundary_smoother
     const Coord3 x = position(v);
     Coord3 shift{0, 0, 0};
     std::size_t n = 0;
-    for(const std::size_t* f = m_vertex_triangles.begin(v); f != m_vertex_triangles.end(v); ++f, ++n)
+    for(const Adjacency::Item* f = m_vertex_triangles.begin(v); f != m_vertex_triangles.end(v); ++f, ++n)
     {
       const auto& t = m_triangles[*f];
       const Coord3 c = scale3(1. / 3, add3(add3(position(t[0]), position(t[1])), position(t[2])));
@@ -742,7 +763,7 @@ class Boundary_smoother
     {
       const std::size_t v = m_vertices[i];
       std::size_t l = 0;
-      for(const std::size_t* t = m_vertex_tets.begin(v); t != m_vertex_tets.end(v); ++t)
+      for(const Adjacency::Item* t = m_vertex_tets.begin(v); t != m_vertex_tets.end(v); ++t)
         for(const std::size_t w : m_soup.tetrahedra[*t])
           if(w < v)
             l = (std::max)(l, level[w]);
@@ -763,7 +784,7 @@ class Boundary_smoother
   {
     std::vector<char> in_a_star = vector_in_huge_pages<char>(m_soup.tetrahedra.size(), 0);
     for(const std::size_t v : m_vertices)
-      for(const std::size_t* t = m_vertex_tets.begin(v); t != m_vertex_tets.end(v); ++t)
+      for(const Adjacency::Item* t = m_vertex_tets.begin(v); t != m_vertex_tets.end(v); ++t)
         in_a_star[*t] = 1;
     const std::size_t blocks = (in_a_star.size() + parallel_grain - 1) / parallel_grain;
     std::vector<double> block_min(blocks, 180.);
@@ -810,7 +831,7 @@ public:
   Boundary_smoother(Tetrahedron_soup<Point>& soup, const double bound_deg)
     : m_soup(soup), m_bound_deg(bound_deg), m_triangles(boundary_triangles(soup)),
       m_vertices(movable_vertices(soup, m_triangles)),
-      m_vertex_triangles(vertex_triangles(soup.points.size(), m_triangles)),
+      m_vertex_triangles(triangles_around_vertices(soup.points.size(), m_triangles)),
       m_vertex_tets(vertex_tets(soup, m_vertex_triangles)),
       m_triangle_neighbours(triangle_neighbours(m_triangles, m_vertex_triangles)),
       m_mean_edge_length(mean_edge_length()), m_levels(sweep_levels()), m_floor(floor())

@@ -87,12 +87,11 @@ Angle_bound_snaps snap_for_angle_bound(const Lattice& lattice, const Cut_points&
     return result;
 
   // Cut tetrahedra (slots of `decided`) around each node: only they can change when a node is snapped.
-  std::vector<std::array<std::size_t, 2> > node_slot;
-  node_slot.reserve(decided.size() * 4);
-  for(std::uint32_t slot = 0; slot < decided.size(); ++slot)
-    for(Node_id v : lattice.tets[decided[slot].tet])
-      node_slot.push_back({v, slot});
-  const Adjacency around(lattice.nodes.size(), node_slot);
+  const Adjacency around(lattice.nodes.size(), [&](auto&& add) {
+    for(std::uint32_t slot = 0; slot < decided.size(); ++slot)
+      for(Node_id v : lattice.tets[decided[slot].tet])
+        add(v, slot);
+  });
 
   std::vector<bool> queued(decided.size(), false);
   Cut_tet ct;
@@ -116,7 +115,7 @@ Angle_bound_snaps snap_for_angle_bound(const Lattice& lattice, const Cut_points&
       signs[v] = 0;
       ++result.nodes;
       result.max_distance = (std::max)(result.max_distance, snap.second);
-      for(const std::size_t* k = around.begin(v); k != around.end(v); ++k)
+      for(const Adjacency::Item* k = around.begin(v); k != around.end(v); ++k)
         if(!queued[*k])
         {
           queued[*k] = true;

@@ -81,7 +81,7 @@ struct Interface_face
 template <class Point_3>
 std::vector<Face_id> interface_boundary_faces(const Tetrahedron_soup<Point_3>& soup)
 {
-  const std::vector<std::array<std::size_t, 4> >& tets = soup.tetrahedra;
+  const std::vector<std::array<Soup_index, 4> >& tets = soup.tetrahedra;
   if(soup.subdomain_indices.size() != tets.size() || tets.size() >= (std::size_t(1) << 30) ||
      soup.points.size() >= std::size_t(no_face))
     return {};
@@ -91,7 +91,7 @@ std::vector<Face_id> interface_boundary_faces(const Tetrahedron_soup<Point_3>& s
     tets.size(), [&](std::size_t first, std::size_t last, std::vector<Interface_face>& out) {
       for(std::size_t t = first; t < last; ++t)
       {
-        const std::array<std::size_t, 4>& T = tets[t];
+        const std::array<Soup_index, 4>& T = tets[t];
         int filed = 0;
         for(int j = 0; j < 4; ++j)
         {

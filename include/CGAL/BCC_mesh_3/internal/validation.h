@@ -40,7 +40,7 @@ inline bool validation_failure(std::string* why, const std::string& reason)
 // The boundary of the union of the tetrahedra labelled `index` (its triangles taken with the outward
 // orientation of their tetrahedron) must be closed: every edge has an even number of boundary
 // triangles, and every directed edge is matched by as many reversed ones.
-inline bool is_label_boundary_closed(const std::vector<std::array<std::size_t, 4> >& tets,
+inline bool is_label_boundary_closed(const std::vector<std::array<Soup_index, 4> >& tets,
                                      const std::vector<int>& labels, const std::vector<Face_id>& opposite,
                                      const int index, std::string* why)
 {
@@ -116,7 +116,7 @@ template <class Point_3>
 bool is_valid_tetrahedron_soup(const Tetrahedron_soup<Point_3>& soup, std::string* why = nullptr)
 {
   typedef typename CGAL::Kernel_traits<Point_3>::Kernel K;
-  const std::vector<std::array<std::size_t, 4> >& tets = soup.tetrahedra;
+  const std::vector<std::array<Soup_index, 4> >& tets = soup.tetrahedra;
   const std::vector<int>& labels = soup.subdomain_indices;
   const std::size_t n = soup.points.size();
 
@@ -145,7 +145,7 @@ bool is_valid_tetrahedron_soup(const Tetrahedron_soup<Point_3>& soup, std::strin
   const typename K::Orientation_3 orientation = K().orientation_3_object();
   for(std::size_t t = 0; t < tets.size(); ++t)
   {
-    const std::array<std::size_t, 4>& T = tets[t];
+    const std::array<Soup_index, 4>& T = tets[t];
     const CGAL::Orientation o = orientation(soup.points[T[0]], soup.points[T[1]], soup.points[T[2]], soup.points[T[3]]);
     if(o != CGAL::POSITIVE)
       return validation_failure(why, "tetrahedron " + std::to_string(t) +
@@ -164,7 +164,7 @@ bool is_valid_tetrahedron_soup(const Tetrahedron_soup<Point_3>& soup, std::strin
   const std::array<FT, 3>& lo = box_corners[0];
   const std::array<FT, 3>& hi = box_corners[1];
   double sum = 0;
-  for(const std::array<std::size_t, 4>& T : tets)
+  for(const std::array<Soup_index, 4>& T : tets)
   {
     double m[3][3];
     for(int r = 0; r < 3; ++r)
@@ -182,7 +182,7 @@ bool is_valid_tetrahedron_soup(const Tetrahedron_soup<Point_3>& soup, std::strin
   {
     if(matching.opposite[f] != no_face)
       continue;
-    const std::array<std::size_t, 4>& T = tets[f / 4];
+    const std::array<Soup_index, 4>& T = tets[f / 4];
     const int* o = outward_face_vertices[f % 4];
     bool on_box_face = false;
     for(int i = 0; i < 3 && !on_box_face; ++i)
