@@ -274,8 +274,8 @@ def write_markdown(results, info, args, path, svg_rel):
              "(180 one-degree bins), tetrahedra with a dihedral angle below 5 degrees, the two-sided approximate "
              "Hausdorff distance between the mesh's boundary and the input (10^5 random samples per side plus the "
              "vertices, relative to the input's bounding-box diagonal), volume against the input's (`PMP::volume`; "
-             "n/a for an open input), wall time per stage (steady clock), peak memory (`getrusage` `ru_maxrss` right "
-             "after meshing, whole process). Time = read to mesh in memory, no output file written; CPU = the process's "
+             "n/a for an open input), wall time per stage (steady clock), peak memory (`VmHWM` of `/proc/self/status` "
+             "right after meshing, whole process; not `ru_maxrss`, which counts the Python parent's size). Time = read to mesh in memory, no output file written; CPU = the process's "
              "CPU time over the same span (`CLOCK_PROCESS_CPUTIME_ID`), steadier than wall time on a shared machine.")
     L.append("- **BCC_mesh_3**: `make_tetrahedron_soup` (arrays) and, separately, `make_bcc_mesh_3` (C3T3), lambda 0.2, "
              "domain inside, default options of the commit, on the same `Surface_mesh` as the others when it is "

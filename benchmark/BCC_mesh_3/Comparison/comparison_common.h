@@ -32,6 +32,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <limits>
 #include <sstream>
@@ -86,9 +87,16 @@ public:
   void restart_cpu() { cpu_start_ = cpu_now(); }
 };
 
-// Peak resident set size of this process so far (getrusage, Linux reports kilobytes).
+// Peak resident set size of this process's address space so far: VmHWM in /proc/self/status (kB), or elsewhere
+// getrusage's ru_maxrss. On Linux ru_maxrss keeps the high-water mark of the address space the process had before
+// its exec: started by compare.py, a runner reported the Python parent's resident size as its own peak (elephant:
+// 16.5 MB, where the run itself peaks at 13.7 MB).
 inline double peak_rss_mb()
 {
+  std::ifstream status("/proc/self/status");
+  for(std::string line; std::getline(status, line);)
+    if(line.compare(0, 6, "VmHWM:") == 0)
+      return std::stod(line.substr(6)) / 1024.;
   rusage usage;
   getrusage(RUSAGE_SELF, &usage);
   return double(usage.ru_maxrss) / 1024.;
