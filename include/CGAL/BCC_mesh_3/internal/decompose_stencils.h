@@ -70,22 +70,31 @@ struct Chosen_decomposition
   double min_angle_outside = 0;
 };
 
-inline double cone_min_angle(const stencil::Cone& cone, const std::array<Coord3, 11>& pos)
+// The smallest dihedral angle of the cone's tetrahedra, to the bit, or any value at most `enough` once one is that
+// small (the caller then has no use for the exact value). Each tetrahedron is measured capped at the smallest so far,
+// which spares the atan2 of those whose angles all exceed it.
+inline double cone_min_angle(const stencil::Cone& cone, const std::array<Coord3, 11>& pos, const double enough)
 {
-  double m = 180;
+  double m = 180, cos_m = -1;
   for(const stencil::Local_tet& t : cone)
-    m = (std::min)(m, min_dihedral_angle_deg(pos[t[0]], pos[t[1]], pos[t[2]], pos[t[3]]));
+  {
+    m = min_dihedral_angle_deg_capped(pos[t[0]], pos[t[1]], pos[t[2]], pos[t[3]], m, cos_m, &cos_m);
+    if(m <= enough)
+      break;
+  }
   return m;
 }
 
-inline const stencil::Cone* best_cone(const std::vector<stencil::Cone>& cones,
-                                      const std::array<Coord3, 11>& pos, double& angle)
+// The cone of `cones` with the largest smallest angle (`angle`), the earliest unless a later one beats it. A cone
+// stops being measured once it is below the best so far by a tie: it could not beat it.
+inline const stencil::Cone* best_cone(const std::vector<stencil::Cone>& cones, const std::array<Coord3, 11>& pos,
+                                      double& angle)
 {
   const stencil::Cone* best = nullptr;
   angle = -1;
   for(const stencil::Cone& c : cones)
   {
-    const double a = cone_min_angle(c, pos);
+    const double a = cone_min_angle(c, pos, angle + decomposition_tie_deg);
     if(beats(a, angle))
     {
       angle = a;
@@ -114,7 +123,9 @@ inline Chosen_decomposition choose_decomposition(const stencil::Stencil& st, std
     Chosen_decomposition d;
     d.uses_steiner = option.uses_steiner;
     d.inside = best_cone(option.inside_cones, pos, d.min_angle_inside);
-    d.outside = best_cone(option.outside_cones, pos, d.min_angle_outside);
+    // a Steiner-free option whose inside cannot beat the best so far loses whatever its outside
+    const bool loses = !option.uses_steiner && !beats(d.min_angle_inside, best_free_score);
+    d.outside = loses ? nullptr : best_cone(option.outside_cones, pos, d.min_angle_outside);
     const double score = (d.inside && d.outside) ? (std::min)(d.min_angle_inside, d.min_angle_outside) : -1;
     if(option.uses_steiner)
     {
