@@ -621,6 +621,36 @@ TEST(GradedLattice, ParallelRefinementIsTheDepthFirstOne)
   }
 }
 
+// The lattice's tetrahedra are emitted by blocks of leaves in parallel: nodes, tetrahedra and their order are those
+// of one thread, on bunny00 (several rounds of blocks) and on random balanced trees (box faces with split edges).
+TEST(GradedLattice, ParallelTetrahedraAreTheSerialOnes)
+{
+  CGAL::Bbox_3 bbox;
+  const std::vector<Triangle> tris = read_triangles(data_dir() + "/meshes/bunny00.off", bbox);
+  ASSERT_FALSE(tris.empty());
+  std::vector<I::Bcc_octree> trees(1);
+  I::Octree_settings s;
+  s.max_depth = 6;
+  I::build_octree(tris, bbox, s, trees[0]);
+  EXPECT_GT(trees[0].leaves().size(), std::size_t(3 * 16 * 256));
+  std::mt19937 rng(777);
+  for(int trial = 0; trial < 4; ++trial)
+  {
+    trees.push_back(random_tree(rng, 5, 40));
+    I::balance_octree(trees.back());
+  }
+  for(std::size_t k = 0; k < trees.size(); ++k)
+  {
+    I::Graded_bcc_lattice one, two;
+    I::with_threads(1, [&] { I::build_graded_bcc_lattice(trees[k], one); });
+    I::with_threads(2, [&] { I::build_graded_bcc_lattice(trees[k], two); });
+    EXPECT_GT(one.tets.size(), 0u);
+    EXPECT_TRUE(one.int_nodes == two.int_nodes) << "tree " << k;
+    EXPECT_TRUE(one.tets == two.tets) << "tree " << k;
+    EXPECT_TRUE(one.tet_classes == two.tet_classes) << "tree " << k;
+  }
+}
+
 TEST(GradedLattice, UniformSurfaceOption)
 {
   CGAL::Bbox_3 bbox;

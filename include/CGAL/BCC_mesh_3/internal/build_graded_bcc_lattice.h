@@ -53,8 +53,10 @@
 
 #include <CGAL/BCC_mesh_3/internal/build_octree.h>
 #include <CGAL/BCC_mesh_3/internal/huge_pages.h>
+#include <CGAL/BCC_mesh_3/internal/parallel.h>
 #include <CGAL/BCC_mesh_3/internal/types.h>
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -239,16 +241,62 @@ public:
     }
     for(std::uint32_t c : leaves)
       add_node(centre(c));
-
-    reserve_in_huge_pages(m_lattice.tets, leaves.size() * 26);
-    reserve_in_huge_pages(m_lattice.tet_classes, leaves.size() * 26);
     for(std::uint32_t c : leaves)
       for(int axis = 0; axis < 3; ++axis)
         for(int side = 0; side < 2; ++side)
-          face(c, axis, side);
+          add_box_face_centre(c, axis, side);
+    emit_tetrahedra(leaves);
   }
 
 private:
+  // the tetrahedra of a run of leaves, in the order the leaves emit them
+  struct Emitted
+  {
+    std::vector<std::array<Node_id, 4> > tets;
+    std::vector<Graded_tet_class> classes;
+  };
+
+  // The tetrahedron pass goes in rounds of blocks of leaves, the blocks of a round in parallel, each into its own
+  // arrays, which are then appended in order: the same tetrahedra in the same order as one pass. The arrays are
+  // reused from round to round, since fresh memory costs a page fault per 4 kB (8,000 more faults on bunny00 at depth
+  // 7 with arrays per block, which made the pass on one thread half as slow again).
+  static constexpr std::size_t leaves_per_block = 256;
+  static constexpr std::size_t blocks_per_round = 16;
+
+  // The templates read the node index only (every node exists by then), so blocks of leaves emit independently.
+  void emit_tetrahedra(const std::vector<std::uint32_t>& leaves)
+  {
+    reserve_in_huge_pages(m_lattice.tets, leaves.size() * 26);
+    reserve_in_huge_pages(m_lattice.tet_classes, leaves.size() * 26);
+    std::vector<Emitted> parts(blocks_per_round);
+    for(std::size_t round = 0; round < leaves.size(); round += blocks_per_round * leaves_per_block)
+    {
+      parallel_for_blocks(blocks_per_round, [&](std::size_t first, std::size_t last) {
+        for(std::size_t b = first; b < last; ++b)
+        {
+          parts[b].tets.clear();
+          parts[b].classes.clear();
+          const std::size_t begin = (std::min)(leaves.size(), round + b * leaves_per_block);
+          const std::size_t end = (std::min)(leaves.size(), begin + leaves_per_block);
+          Bcc_octree::Ancestors ancestors;
+          for(std::size_t i = begin; i < end; ++i)
+          {
+            const Octree_cell& leaf = m_octree.cells[leaves[i]];
+            m_octree.fill_ancestors(leaf.min, leaf.depth, ancestors);
+            for(int axis = 0; axis < 3; ++axis)
+              for(int side = 0; side < 2; ++side)
+                face(leaves[i], axis, side, ancestors, parts[b]);
+          }
+        }
+      }, 1);
+      for(const Emitted& part : parts)
+      {
+        m_lattice.tets.insert(m_lattice.tets.end(), part.tets.begin(), part.tets.end());
+        m_lattice.tet_classes.insert(m_lattice.tet_classes.end(), part.classes.begin(), part.classes.end());
+      }
+    }
+  }
+
   Int3 corner(std::uint32_t c) const
   {
     const auto& m = m_octree.cells[c].min;
@@ -288,53 +336,32 @@ private:
     return *id;
   }
 
-  void emit(Int3 p, Int3 q, Int3 r, Int3 s, Graded_tet_class cls)
+  // a lattice point and its node, looked up once for all the tetrahedra of a face that use it
+  struct Corner
   {
-    const std::int64_t o = orient(p, q, r, s);
+    Int3 p;
+    Node_id id;
+  };
+  Corner corner_node(const Int3& p) const { return {p, node(p)}; }
+
+  void emit(const Corner& p, const Corner& q, const Corner& r, const Corner& s, Graded_tet_class cls,
+            Emitted& out) const
+  {
+    const std::int64_t o = orient(p.p, q.p, r.p, s.p);
     if(o == 0)
       throw std::logic_error("build_graded_bcc_lattice: flat tetrahedron");
-    if(o < 0)
-      std::swap(r, s);
-    m_lattice.tets.push_back({node(p), node(q), node(r), node(s)});
-    m_lattice.tet_classes.push_back(cls);
+    out.tets.push_back(o > 0 ? std::array<Node_id, 4>{p.id, q.id, r.id, s.id}
+                             : std::array<Node_id, 4>{p.id, q.id, s.id, r.id});
+    out.classes.push_back(cls);
   }
 
-  // One tetrahedron (p, q, a, b) per edge ab of the face with corners fc, or two through the edge's
-  // midpoint when that midpoint is a node (the edge is split by a finer leaf around it).
-  void emit_face_edges(const Int3& p, const Int3& q, const std::array<Int3, 4>& fc, Graded_tet_class whole,
-                       Graded_tet_class half)
-  {
-    for(int e = 0; e < 4; ++e)
-    {
-      const Int3& a = fc[e];
-      const Int3& b = fc[(e + 1) % 4];
-      const Int3 m = mid(a, b);
-      if(has_node(m))
-      {
-        emit(p, q, a, m, half);
-        emit(p, q, m, b, half);
-      }
-      else
-        emit(p, q, a, b, whole);
-    }
-  }
-
-  // Leaf (finest-cell units) across the face of leaf c at doubled in-face point `in_face`.
-  std::int32_t across(std::uint32_t c, int axis, int side, const Int3& in_face) const
-  {
-    std::int64_t p[3] = {in_face[0] / 2, in_face[1] / 2, in_face[2] / 2};
-    const auto& m = m_octree.cells[c].min;
-    p[axis] = side ? std::int64_t(m[axis]) + m_octree.cell_size(m_octree.cells[c].depth)
-                   : std::int64_t(m[axis]) - 1;
-    return m_octree.locate(p[0], p[1], p[2]);
-  }
-
-  void face(std::uint32_t c, int axis, int side)
+  // the corners of the face of leaf c on `side` of `axis`, in cyclic order
+  std::array<Int3, 4> face_corners(std::uint32_t c, int axis, int side) const
   {
     const int u = (axis + 1) % 3, v = (axis + 2) % 3;
     const Int3 p = corner(c);
     const std::int32_t s = size(c);
-    std::array<Int3, 4> fc; // corners of the face, in cyclic order
+    std::array<Int3, 4> fc;
     for(int f = 0; f < 4; ++f)
     {
       fc[f] = p;
@@ -342,59 +369,128 @@ private:
       fc[f][u] += (f == 1 || f == 2) ? s : 0;
       fc[f][v] += (f >= 2) ? s : 0;
     }
-    const Int3 cc = centre(c);
-    const std::int32_t n = across(c, axis, side, p); // the leaf across, at the face's minimal corner
+    return fc;
+  }
+
+  // The node at the midpoint of each edge of the face (edge e joins corners e and e + 1), null where the edge is not
+  // split.
+  std::array<const Node_id*, 4> edge_midpoint_nodes(const std::array<Int3, 4>& fc) const
+  {
+    std::array<const Node_id*, 4> m;
+    for(int e = 0; e < 4; ++e)
+      m[std::size_t(e)] = m_index.find(key(mid(fc[std::size_t(e)], fc[std::size_t((e + 1) % 4)])));
+    return m;
+  }
+
+  static bool any_split(const std::array<const Node_id*, 4>& midpoints)
+  {
+    return std::any_of(midpoints.begin(), midpoints.end(), [](const Node_id* m) { return m != nullptr; });
+  }
+
+  // One tetrahedron (p, q, a, b) per edge ab of the face with corners fc, or two through the edge's midpoint when that
+  // midpoint is a node (the edge is split by a finer leaf around it).
+  void emit_face_edges(const Corner& p, const Corner& q, const std::array<Corner, 4>& fc,
+                       const std::array<const Node_id*, 4>& midpoints, Graded_tet_class whole, Graded_tet_class half,
+                       Emitted& out) const
+  {
+    for(std::size_t e = 0; e < 4; ++e)
+    {
+      const Corner& a = fc[e];
+      const Corner& b = fc[(e + 1) % 4];
+      if(midpoints[e])
+      {
+        const Corner m{mid(a.p, b.p), *midpoints[e]};
+        emit(p, q, a, m, half, out);
+        emit(p, q, m, b, half, out);
+      }
+      else
+        emit(p, q, a, b, whole, out);
+    }
+  }
+
+  // Leaf across the face of leaf c at doubled in-face point `in_face`, searched from c's `ancestors`; -1 on the box.
+  std::int32_t across(std::uint32_t c, int axis, int side, const Int3& in_face,
+                      const Bcc_octree::Ancestors& ancestors) const
+  {
+    std::array<std::int64_t, 3> p = {in_face[0] / 2, in_face[1] / 2, in_face[2] / 2};
+    const auto& m = m_octree.cells[c].min;
+    p[axis] = side ? std::int64_t(m[axis]) + m_octree.cell_size(m_octree.cells[c].depth)
+                   : std::int64_t(m[axis]) - 1;
+    if(p[axis] < 0 || p[axis] >= std::int64_t(m_octree.finest_per_side()))
+      return -1;
+    return m_octree.descend(ancestors[std::size_t(m_octree.common_depth(m, p))], p[0], p[1], p[2],
+                            m_octree.max_depth);
+  }
+
+  // The centre of a box face with a split edge, which template (c) fans from: the only node that is neither a leaf
+  // corner nor a leaf centre. No other face or edge holds that point, so adding it before the templates changes no
+  // split test of theirs.
+  void add_box_face_centre(std::uint32_t c, int axis, int side)
+  {
+    const std::array<Int3, 4> fc = face_corners(c, axis, side);
+    const bool on_box = fc[0][axis] == 0 || fc[0][axis] == 2 * m_lattice.cells_per_side;
+    if(on_box && any_split(edge_midpoint_nodes(fc)))
+      add_node(mid(fc[0], fc[2]));
+  }
+
+  // The templates of the face of leaf c on `side` of `axis`; `ancestors`: c's (Bcc_octree::fill_ancestors).
+  void face(std::uint32_t c, int axis, int side, const Bcc_octree::Ancestors& ancestors, Emitted& out) const
+  {
+    const std::array<Int3, 4> fc = face_corners(c, axis, side);
+    const std::int32_t n = across(c, axis, side, fc[0], ancestors); // the leaf across, at the face's minimal corner
     const int d = m_octree.cells[c].depth;
+    const int nd = n < 0 ? -1 : m_octree.cells[n].depth;
+    if(nd >= 0 && (nd < d || (nd == d && !side)))
+      return; // emitted by the leaf across: the big side of a 1-depth disparity, or the other of two equal leaves
+    const Corner cc = corner_node(centre(c));
+    std::array<Corner, 4> fcn;
+    for(std::size_t f = 0; f < 4; ++f)
+      fcn[f] = corner_node(fc[f]);
 
     if(n < 0) // (c) box face
     {
-      bool any_split = false;
-      for(int e = 0; e < 4; ++e)
-        any_split = any_split || has_node(mid(fc[e], fc[(e + 1) % 4]));
-      if(!any_split)
+      const std::array<const Node_id*, 4> midpoints = edge_midpoint_nodes(fc);
+      if(!any_split(midpoints))
       {
-        emit(cc, fc[0], fc[1], fc[2], Graded_tet_class::BOX_BOUNDARY);
-        emit(cc, fc[0], fc[2], fc[3], Graded_tet_class::BOX_BOUNDARY);
+        emit(cc, fcn[0], fcn[1], fcn[2], Graded_tet_class::BOX_BOUNDARY, out);
+        emit(cc, fcn[0], fcn[2], fcn[3], Graded_tet_class::BOX_BOUNDARY, out);
         return;
       }
-      const Int3 g = mid(fc[0], fc[2]);
-      add_node(g);
-      emit_face_edges(cc, g, fc, Graded_tet_class::BOX_BOUNDARY_QUARTER, Graded_tet_class::BOX_BOUNDARY_EIGHTH);
+      emit_face_edges(cc, corner_node(mid(fc[0], fc[2])), fcn, midpoints, Graded_tet_class::BOX_BOUNDARY_QUARTER,
+                      Graded_tet_class::BOX_BOUNDARY_EIGHTH, out);
       return;
     }
-
-    const int nd = m_octree.cells[n].depth;
-    if(nd < d)
-      return; // small side of a 1-depth-disparity face: emitted by the big leaf
     if(nd == d) // (a)
     {
-      if(!side)
-        return; // emitted by the other leaf
-      emit_face_edges(cc, centre(std::uint32_t(n)), fc, Graded_tet_class::REGULAR,
-                      Graded_tet_class::EDGE_MIDPOINT_HALF);
+      emit_face_edges(cc, corner_node(centre(std::uint32_t(n))), fcn, edge_midpoint_nodes(fc),
+                      Graded_tet_class::REGULAR, Graded_tet_class::EDGE_MIDPOINT_HALF, out);
       return;
     }
 
-    // (b) the region across is subdivided: four leaves one level deeper.
-    const Int3 g = mid(fc[0], fc[2]);
-    for(int k = 0; k < 4; ++k)
+    // (b) the region across is subdivided: four leaves one level deeper. Quarter k has corner k, the midpoints of
+    // edges k and k - 1 (m1, m2) and the face's centre g.
+    const Corner g = corner_node(mid(fc[0], fc[2]));
+    std::array<Corner, 4> midpoint;
+    for(std::size_t e = 0; e < 4; ++e)
+      midpoint[e] = corner_node(mid(fc[e], fc[(e + 1) % 4]));
+    for(std::size_t k = 0; k < 4; ++k)
     {
-      const Int3& a = fc[k];
-      const Int3 m1 = mid(a, fc[(k + 1) % 4]);
-      const Int3 m2 = mid(a, fc[(k + 3) % 4]);
+      const Corner& a = fcn[k];
+      const Corner& m1 = midpoint[k];
+      const Corner& m2 = midpoint[(k + 3) % 4];
       Int3 qmin; // minimal corner of the quarter face
-      for(int i = 0; i < 3; ++i)
-        qmin[i] = (std::min)(a[i], g[i]);
-      const std::int32_t q = across(c, axis, side, qmin);
+      for(std::size_t i = 0; i < 3; ++i)
+        qmin[i] = (std::min)(a.p[i], g.p[i]);
+      const std::int32_t q = across(c, axis, side, qmin, ancestors);
       if(q < 0 || m_octree.cells[q].depth != d + 1)
         throw std::logic_error("build_graded_bcc_lattice: the octree is not 2:1 balanced across faces");
-      if(has_node(mid(a, m1)) || has_node(mid(a, m2)) || has_node(mid(g, m1)) || has_node(mid(g, m2)))
+      if(has_node(mid(a.p, m1.p)) || has_node(mid(a.p, m2.p)) || has_node(mid(g.p, m1.p)) || has_node(mid(g.p, m2.p)))
         throw std::logic_error("build_graded_bcc_lattice: the octree is not 2:1 balanced across edges");
-      const Int3 cq = centre(std::uint32_t(q));
-      emit(cc, g, a, m1, Graded_tet_class::LARGE_FACE_TRANSITION);
-      emit(cc, g, a, m2, Graded_tet_class::LARGE_FACE_TRANSITION);
-      emit(cq, g, a, m1, Graded_tet_class::SMALL_FACE_TRANSITION);
-      emit(cq, g, a, m2, Graded_tet_class::SMALL_FACE_TRANSITION);
+      const Corner cq = corner_node(centre(std::uint32_t(q)));
+      emit(cc, g, a, m1, Graded_tet_class::LARGE_FACE_TRANSITION, out);
+      emit(cc, g, a, m2, Graded_tet_class::LARGE_FACE_TRANSITION, out);
+      emit(cq, g, a, m1, Graded_tet_class::SMALL_FACE_TRANSITION, out);
+      emit(cq, g, a, m2, Graded_tet_class::SMALL_FACE_TRANSITION, out);
     }
   }
 

@@ -128,6 +128,27 @@ struct Bcc_octree
     return c;
   }
 
+  // ancestors[k], for k < depth: the cell of depth k holding the finest cell `at` (max_depth <= 10)
+  using Ancestors = std::array<std::int32_t, 11>;
+  void fill_ancestors(const std::array<std::uint32_t, 3>& at, const int depth, Ancestors& ancestors) const
+  {
+    ancestors[0] = 0;
+    for(int k = 1; k < depth; ++k)
+      ancestors[std::size_t(k)] = descend(ancestors[std::size_t(k - 1)], at[0], at[1], at[2], k);
+  }
+
+  // The depth of the deepest cell holding both finest cells a and p: below the highest bit where they differ. A
+  // neighbour's search starts at that ancestor rather than at the root: a face neighbour lies in the leaf's parent
+  // for half the leaves, in its grandparent for a quarter more, and so on.
+  int common_depth(const std::array<std::uint32_t, 3>& a, const std::array<std::int64_t, 3>& p) const
+  {
+    const std::uint64_t differ = std::uint64_t((p[0] ^ a[0]) | (p[1] ^ a[1]) | (p[2] ^ a[2]));
+    int highest_bit = 0;
+    while(differ >> (highest_bit + 1))
+      ++highest_bit;
+    return max_depth - highest_bit - 1;
+  }
+
   // Splits leaf `c` into eight leaves; returns the index of the first child.
   std::int32_t split(std::size_t c)
   {
@@ -204,10 +225,8 @@ inline void balance_octree(Bcc_octree& octree)
   // make cells finer, so a (leaf, direction) whose neighbour is fine enough when the pass starts stays so. The
   // pairs that are not are found in parallel and then handled in the serial order: the same splits, the same
   // cell numbers.
-  // A neighbour's search starts at the deepest ancestor of the leaf that contains it (the highest bit where the
-  // two positions differ gives its depth), not at the root: a face neighbour lies in the leaf's parent for half the
-  // leaves, in its grandparent for a quarter more, and so on. The serial pass starts at the too coarse leaf found,
-  // which still contains the neighbour if it was split since.
+  // A neighbour's search starts at the deepest ancestor of the leaf that contains it (Bcc_octree::common_depth). The
+  // serial pass starts at the too coarse leaf found, which still contains the neighbour if it was split since.
   struct Unbalanced
   {
     std::size_t pair;   // leaf position in its level * 18 + direction
@@ -232,29 +251,22 @@ inline void balance_octree(Bcc_octree& octree)
     };
     const std::vector<Unbalanced> unbalanced = parallel_gather<Unbalanced>(
       level.size(), [&](std::size_t first, std::size_t last, std::vector<Unbalanced>& out) {
-        std::array<std::int32_t, 11> ancestors; // ancestors[k]: the leaf's cell of depth k (max_depth <= 10)
+        Bcc_octree::Ancestors ancestors;
         for(std::size_t i = first; i < last; ++i)
         {
           const Octree_cell& leaf = octree.cells[level[i]];
           if(leaf.first_child >= 0) // split after it was queued
             continue;
-          ancestors[0] = 0;
-          for(int k = 1; k < d; ++k)
-            ancestors[k] = octree.descend(ancestors[k - 1], leaf.min[0], leaf.min[1], leaf.min[2], k);
+          octree.fill_ancestors(leaf.min, d, ancestors);
           for(std::size_t j = 0; j < direction_count; ++j)
           {
             const std::array<std::int64_t, 3> p = neighbour_point(level[i], directions[j]);
             if((std::min)({p[0], p[1], p[2]}) < 0 || (std::max)({p[0], p[1], p[2]}) >= n)
               continue;
-            const std::uint64_t differ =
-              std::uint64_t((p[0] ^ leaf.min[0]) | (p[1] ^ leaf.min[1]) | (p[2] ^ leaf.min[2]));
-            int highest_bit = 0;
-            while(differ >> (highest_bit + 1))
-              ++highest_bit;
-            const int common_depth = octree.max_depth - highest_bit - 1;
+            const int common_depth = octree.common_depth(leaf.min, p);
             if(common_depth >= d - 1) // p is in the leaf's parent, split
               continue;
-            const std::int32_t coarse = too_coarse(ancestors[common_depth], p);
+            const std::int32_t coarse = too_coarse(ancestors[std::size_t(common_depth)], p);
             if(coarse >= 0)
               out.push_back({i * direction_count + j, coarse});
           }
