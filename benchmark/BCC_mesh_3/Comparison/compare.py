@@ -269,7 +269,7 @@ def write_markdown(results, info, args, path, svg_rel):
              f"{info['versions']} One thread everywhere; the machine is shared, so single times are noisy.\n")
     L.append("## Method\n")
     L.append("- Every runner reads the `.off` file the same way (polygon soup, `repair_polygon_soup`, "
-             "`orient_polygon_soup`, `Surface_mesh`: stage `read`), meshes it, and measures the result with the same "
+             "`orient_polygon_soup` unless the soup already is a polygon mesh, `Surface_mesh`: stage `read`), meshes it, and measures the result with the same "
              "code (`comparison_common.h` over `<CGAL/BCC_mesh_3/mesh_quality.h>`): dihedral angles of the tetrahedra "
              "(180 one-degree bins), tetrahedra with a dihedral angle below 5 degrees, the two-sided approximate "
              "Hausdorff distance between the mesh's boundary and the input (10^5 random samples per side plus the "

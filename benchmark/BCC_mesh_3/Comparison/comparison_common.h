@@ -11,6 +11,7 @@
 #define BCC_MESH_3_BENCHMARK_COMPARISON_COMMON_H
 
 #include <CGAL/BCC_mesh_3/Tetrahedron_soup.h>
+#include <CGAL/BCC_mesh_3/internal/polygon_soup_is_mesh.h>
 #include <CGAL/BCC_mesh_3/mesh_quality.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -125,7 +126,10 @@ inline bool load_input(const std::string& path, Input& in, std::string& error)
     return false;
   }
   PMP::repair_polygon_soup(in.points, in.polygons);
-  PMP::orient_polygon_soup(in.points, in.polygons);
+  // A soup that already is a polygon mesh is consistently oriented: orienting it would change nothing and cost
+  // bunny00 0.25 s, as much as its reading. The library's soup path takes the same shortcut.
+  if(!CGAL::BCC_mesh_3::internal::is_polygon_soup_a_polygon_mesh(in.polygons))
+    PMP::orient_polygon_soup(in.points, in.polygons);
   PMP::polygon_soup_to_polygon_mesh(in.points, in.polygons, in.mesh);
   if(!CGAL::is_triangle_mesh(in.mesh))
     PMP::triangulate_faces(in.mesh);
