@@ -324,3 +324,21 @@ TEST(Soup_io, invalid_soups_write_nothing)
     EXPECT_TRUE(vtu.str().empty());
   }
 }
+
+// A triangle of three written tetrahedra (two on one side of it) has no boundary to write: the Medit writer, whose
+// faces are filed under their smallest vertex, must see the three in one vertex's list.
+TEST(Soup_io, a_triangle_of_three_tetrahedra_writes_nothing)
+{
+  Soup soup;
+  soup.points = {Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(0, 0, 1), Point(0, 0, -1), Point(0.2, 0.2, 1)};
+  soup.tetrahedra = {{0, 1, 2, 3}, {0, 2, 1, 4}, {0, 1, 2, 5}};
+  soup.subdomain_indices = {1, 1, 2};
+  std::ostringstream medit;
+  EXPECT_FALSE(BCC::IO::write_medit(medit, soup));
+  EXPECT_TRUE(medit.str().empty());
+  soup.tetrahedra.pop_back();
+  soup.subdomain_indices.pop_back();
+  std::ostringstream two;
+  ASSERT_TRUE(BCC::IO::write_medit(two, soup));
+  check_medit(soup, two.str());
+}

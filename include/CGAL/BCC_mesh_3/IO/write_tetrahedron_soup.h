@@ -8,6 +8,7 @@
 
 #include <CGAL/BCC_mesh_3/Tetrahedron_soup.h>
 #include <CGAL/BCC_mesh_3/internal/huge_pages.h>
+#include <CGAL/BCC_mesh_3/internal/parallel.h>
 
 #include <CGAL/config.h>
 #include <CGAL/number_utils.h>
@@ -17,8 +18,8 @@
 #include <charconv>
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
 #include <limits>
+#include <numeric>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -96,56 +97,71 @@ struct Boundary_triangle
 // The triangles of the written tetrahedra whose other side has another subdomain index (or no written
 // tetrahedron), each once, oriented with its normal pointing out of the side with the smaller nonzero index,
 // in order of (tetrahedron, face) of that side. Found by sorting the four faces of every written tetrahedron by
-// their sorted vertex triple. False if a triangle is shared by more than two written tetrahedra.
+// their sorted vertex triple: filed under their smallest vertex (a counting sort), then sorted per vertex, in
+// parallel, since one sort of all of them took most of the writing (bunny00 at depth 7). False if a triangle is
+// shared by more than two written tetrahedra.
 inline bool boundary_triangles(const Written_soup& w, std::vector<Boundary_triangle>& result)
 {
   struct Record
   {
-    std::uint32_t a, b, c; // sorted vertex triple
-    std::uint32_t face;    // 4 * written tetrahedron + k
+    std::uint32_t b, c; // the sorted vertex triple but its smallest vertex, the one it is filed under
+    std::uint32_t face; // 4 * written tetrahedron + k
+    bool operator<(const Record& o) const { return b != o.b ? b < o.b : c != o.c ? c < o.c : face < o.face; }
+    bool same_triangle(const Record& o) const { return b == o.b && c == o.c; }
   };
   if(w.tets.size() > (std::numeric_limits<std::uint32_t>::max)() / 4)
     return false;
-  std::vector<Record> records = CGAL::BCC_mesh_3::internal::vector_in_huge_pages<Record>(4 * w.tets.size());
+  const auto sorted_face = [&w](const std::size_t t, const int k) {
+    std::uint32_t x = w.tets[t][soup_outward_face[k][0]], y = w.tets[t][soup_outward_face[k][1]],
+                  z = w.tets[t][soup_outward_face[k][2]];
+    if(x > y) std::swap(x, y);
+    if(y > z) std::swap(y, z);
+    if(x > y) std::swap(x, y);
+    return std::array<std::uint32_t, 3>{x, y, z};
+  };
+  const std::size_t n = w.vertices.size();
+  std::vector<std::uint32_t> start(n + 1, 0); // the records filed under v: [start[v], start[v + 1])
   for(std::size_t t = 0; t < w.tets.size(); ++t)
     for(int k = 0; k < 4; ++k)
-    {
-      std::uint32_t x = w.tets[t][soup_outward_face[k][0]], y = w.tets[t][soup_outward_face[k][1]],
-                    z = w.tets[t][soup_outward_face[k][2]];
-      if(x > y) std::swap(x, y);
-      if(y > z) std::swap(y, z);
-      if(x > y) std::swap(x, y);
-      records[4 * t + k] = Record{x, y, z, std::uint32_t(4 * t + k)};
-    }
-  std::sort(records.begin(), records.end(), [](const Record& p, const Record& q) {
-    if(p.a != q.a) return p.a < q.a;
-    if(p.b != q.b) return p.b < q.b;
-    if(p.c != q.c) return p.c < q.c;
-    return p.face < q.face;
+      ++start[sorted_face(t, k)[0] + 1];
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<Record> records = CGAL::BCC_mesh_3::internal::vector_in_huge_pages<Record>(4 * w.tets.size());
+  {
+    std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+    for(std::size_t t = 0; t < w.tets.size(); ++t)
+      for(int k = 0; k < 4; ++k)
+      {
+        const std::array<std::uint32_t, 3> f = sorted_face(t, k);
+        records[next[f[0]]++] = Record{f[1], f[2], std::uint32_t(4 * t + k)};
+      }
+  }
+  CGAL::BCC_mesh_3::internal::parallel_for_blocks(n, [&](std::size_t first, std::size_t last) {
+    for(std::size_t v = first; v < last; ++v)
+      std::sort(records.begin() + start[v], records.begin() + start[v + 1]);
   });
   // (face written from, label), collected then sorted by face for a deterministic, tetrahedron-ordered output
   std::vector<std::pair<std::uint32_t, long long> > faces;
-  for(std::size_t r = 0; r < records.size();)
-  {
-    std::size_t e = r + 1;
-    while(e < records.size() && records[e].a == records[r].a && records[e].b == records[r].b &&
-          records[e].c == records[r].c)
-      ++e;
-    if(e - r > 2)
-      return false;
-    const std::uint32_t f = records[r].face;
-    const int lf = w.labels[f / 4];
-    if(e - r == 1)
-      faces.emplace_back(f, patch_label(lf, 0));
-    else
+  for(std::size_t v = 0; v < n; ++v)
+    for(std::size_t r = start[v]; r < start[v + 1];)
     {
-      const std::uint32_t g = records[r + 1].face;
-      const int lg = w.labels[g / 4];
-      if(lf != lg)
-        faces.emplace_back(lf < lg ? f : g, patch_label(lf, lg));
+      std::size_t e = r + 1;
+      while(e < start[v + 1] && records[e].same_triangle(records[r]))
+        ++e;
+      if(e - r > 2)
+        return false;
+      const std::uint32_t f = records[r].face;
+      const int lf = w.labels[f / 4];
+      if(e - r == 1)
+        faces.emplace_back(f, patch_label(lf, 0));
+      else
+      {
+        const std::uint32_t g = records[r + 1].face;
+        const int lg = w.labels[g / 4];
+        if(lf != lg)
+          faces.emplace_back(lf < lg ? f : g, patch_label(lf, lg));
+      }
+      r = e;
     }
-    r = e;
-  }
   std::sort(faces.begin(), faces.end());
   result.clear();
   result.reserve(faces.size());
@@ -194,12 +210,12 @@ public:
     buf_.append(tmp, std::to_chars(tmp, tmp + sizeof(tmp), x).ptr);
     return *this;
   }
-  // 17 significant digits, as `std::setprecision(17)` (CGAL's Medit writer)
+  // 17 significant digits, as `std::setprecision(17)` (CGAL's Medit writer): to_chars prints what printf's
+  // %.17g does, without its locale and buffering (3% of a run that writes bunny00 at depth 7)
   Text_buffer& real(const double x)
   {
     char tmp[32];
-    const int n = std::snprintf(tmp, sizeof(tmp), "%.17g", x);
-    buf_.append(tmp, std::size_t(n));
+    buf_.append(tmp, std::to_chars(tmp, tmp + sizeof(tmp), x, std::chars_format::general, 17).ptr);
     return *this;
   }
 };
