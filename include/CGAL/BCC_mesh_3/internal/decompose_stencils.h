@@ -338,13 +338,23 @@ void decompose_block(const Lattice& lattice, const std::vector<std::int8_t>& sig
   }
 }
 
-// What decompose_block writes, counted.
+// What decompose_block writes for the lattice tetrahedra [first, last), counted from `decided` alone: one
+// tetrahedron for each that is not cut, the chosen cones' for each cut one. [d, decided_end): their entries.
 struct Block_size
 {
   std::size_t tetrahedra = 0;
   Soup_index steiner_points = 0;
-  void tetrahedron(const std::array<Soup_index, 4>&, int) { ++tetrahedra; }
-  Soup_index steiner_point(const Coord3&) { return steiner_points++; }
+
+  Block_size(const Decided_tet* d, const Decided_tet* decided_end, const std::size_t first, const std::size_t last)
+    : tetrahedra(last - first)
+  {
+    for(; d != decided_end; ++d)
+      if(d->cut)
+      {
+        tetrahedra += d->decomposition.inside->size() + d->decomposition.outside->size() - 1;
+        steiner_points += Soup_index(d->decomposition.uses_steiner);
+      }
+  }
 };
 
 // decompose_block's output, written into `soup` from the block's offsets.
@@ -368,8 +378,8 @@ struct Block_writer
 
 // Writes the output soup: lattice nodes, then the surviving cut points, then Steiner points, and the tetrahedra
 // in lattice order. `decided` (decide_cut_tets, after any snap re-decided what it changed) holds every
-// tetrahedron still cut. The blocks of lattice tetrahedra are first counted, then written at their offsets, both
-// in parallel: the blocks are fixed, so the soup is the same whatever the threads. `cuts` is emptied once the cut
+// tetrahedron still cut. The blocks of lattice tetrahedra are first counted from `decided`, then written at their
+// offsets in parallel: the blocks are fixed, so the soup is the same whatever the threads. `cuts` is emptied once the cut
 // points are written, before the tetrahedra, the largest array, are allocated (dino at depth 6: 5.1 MB freed).
 template <class Lattice, class Oracle, class Point_3>
 void decompose_stencils(const Lattice& lattice, const std::vector<std::int8_t>& signs,
@@ -385,25 +395,18 @@ void decompose_stencils(const Lattice& lattice, const std::vector<std::int8_t>& 
 
   const std::size_t n = lattice.tets.size();
   const std::size_t blocks = (n + parallel_grain - 1) / parallel_grain;
-  std::vector<const Decided_tet*> first_decided(blocks);
-  std::vector<Block_size> sizes(blocks);
+  std::vector<const Decided_tet*> first_decided(blocks + 1, decided.data() + decided.size());
   const auto block_end = [n](std::size_t b) { return (std::min)(n, (b + 1) * parallel_grain); };
-  parallel_for_blocks(blocks, [&](std::size_t first, std::size_t last) {
-    for(std::size_t b = first; b < last; ++b)
-    {
-      const auto d = std::lower_bound(decided.begin(), decided.end(), b * parallel_grain,
-                                      [](const Decided_tet& x, std::size_t t) { return x.tet < t; });
-      first_decided[b] = decided.data() + (d - decided.begin());
-      decompose_block(lattice, signs, cut_vertex, first_decided[b], oracle, domain, b * parallel_grain,
-                      block_end(b), sizes[b]);
-    }
-  }, 1);
-
+  for(std::size_t b = 0; b < blocks; ++b)
+    first_decided[b] = decided.data() + (std::lower_bound(decided.begin(), decided.end(), b * parallel_grain,
+                                                          [](const Decided_tet& x, std::size_t t) { return x.tet < t; }) -
+                                         decided.begin());
   std::vector<std::size_t> tet_offset(blocks + 1, 0), point_offset(blocks + 1, lattice.nodes.size() + cut_points);
   for(std::size_t b = 0; b < blocks; ++b)
   {
-    tet_offset[b + 1] = tet_offset[b] + sizes[b].tetrahedra;
-    point_offset[b + 1] = point_offset[b] + sizes[b].steiner_points;
+    const Block_size size(first_decided[b], first_decided[b + 1], b * parallel_grain, block_end(b));
+    tet_offset[b + 1] = tet_offset[b] + size.tetrahedra;
+    point_offset[b + 1] = point_offset[b] + size.steiner_points;
   }
   if(point_offset[blocks] > std::size_t(no_vertex))
     throw std::length_error("the mesh would have " + std::to_string(point_offset[blocks]) +
@@ -411,10 +414,6 @@ void decompose_stencils(const Lattice& lattice, const std::vector<std::int8_t>& 
   steiner_points = point_offset[blocks] - point_offset[0];
   reserve_in_huge_pages(soup.points, point_offset[blocks]);
   soup.points.resize(point_offset[blocks]);
-  parallel_for_blocks(lattice.nodes.size(), [&](std::size_t first, std::size_t last) {
-    for(std::size_t v = first; v < last; ++v)
-      soup.points[v] = Point_3(lattice.nodes[v][0], lattice.nodes[v][1], lattice.nodes[v][2]);
-  });
   parallel_for_blocks(cuts.edges.size(), [&](std::size_t first, std::size_t last) {
     for(std::size_t e = first; e < last; ++e)
       if(cut_vertex[e] != no_vertex)
@@ -425,16 +424,28 @@ void decompose_stencils(const Lattice& lattice, const std::vector<std::int8_t>& 
   });
   cuts = Cut_points();
 
-  reserve_in_huge_pages(soup.tetrahedra, tet_offset[blocks]);
-  reserve_in_huge_pages(soup.subdomain_indices, tet_offset[blocks]);
-  soup.tetrahedra.resize(tet_offset[blocks]);
-  soup.subdomain_indices.resize(tet_offset[blocks]);
+  // std::vector's resize zeroes serially: the three arrays are filled side by side. The nodes in one loop too: the
+  // first touch of their pages from two threads at once took longer than from one (bunny00 at depth 7).
+  parallel_invoke(
+    [&] {
+      reserve_in_huge_pages(soup.tetrahedra, tet_offset[blocks]);
+      soup.tetrahedra.resize(tet_offset[blocks]);
+    },
+    [&] {
+      reserve_in_huge_pages(soup.subdomain_indices, tet_offset[blocks]);
+      soup.subdomain_indices.resize(tet_offset[blocks]);
+    },
+    [&] {
+      for(std::size_t v = 0; v < lattice.nodes.size(); ++v)
+        soup.points[v] = Point_3(lattice.nodes[v][0], lattice.nodes[v][1], lattice.nodes[v][2]);
+    });
   parallel_for_blocks(blocks, [&](std::size_t first, std::size_t last) {
     for(std::size_t b = first; b < last; ++b)
     {
       Block_writer<Point_3> out{soup, tet_offset[b], Soup_index(point_offset[b])};
       decompose_block(lattice, signs, cut_vertex, first_decided[b], oracle, domain, b * parallel_grain, block_end(b),
                       out);
+      CGAL_assertion(out.next_tet == tet_offset[b + 1] && out.next_point == point_offset[b + 1]);
     }
   }, 1);
 }
