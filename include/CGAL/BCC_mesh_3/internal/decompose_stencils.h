@@ -232,11 +232,7 @@ std::array<int, 4> tet_signs(const Lattice& lattice, std::size_t t, const std::v
 // Whether every piece of a decomposition, on both sides, is certainly above `bound_deg`.
 inline bool meets_angle_bound(const Chosen_decomposition& d, const std::array<Coord3, 11>& pos, double bound_deg)
 {
-  for(int side = 0; side < 2; ++side)
-    for(const stencil::Local_tet& t : side == 0 ? *d.inside : *d.outside)
-      if(!certainly_above_angle(pos[t[0]], pos[t[1]], pos[t[2]], pos[t[3]], bound_deg))
-        return false;
-  return true;
+  return certainly_above_angle(*d.inside, pos, bound_deg) && certainly_above_angle(*d.outside, pos, bound_deg);
 }
 
 // The decomposition of a cut lattice tetrahedron under the signs it was last decided with.

@@ -204,20 +204,15 @@ double min_dihedral_angle_deg(const Coord3& p0, const Coord3& p1, const Coord3& 
   return min_dihedral_angle_deg_capped(p0, p1, p2, p3, 180., -1.);
 }
 
-// Whether every dihedral angle of p0p1p2p3 is certainly larger than `bound_deg` (in (0, 90)), decided
-// with interval arithmetic on the given doubles: false also when rounding leaves it open. This is the
-// test behind the enforced angle bound, so it must never accept a tetrahedron below the bound.
+// Whether every dihedral angle of p0p1p2p3 is certainly larger than the angle whose squared cosine is in
+// `cos_bound_sq`, decided with interval arithmetic on the given doubles: false also when rounding leaves it open.
+// Precondition: the rounding mode is upward (Protect_FPU_rounding), as Interval_nt<false> needs.
 // Angle at edge e > bound  <=>  -s n_k.n_l < cos(bound) |n_k| |n_l|, squared when the left side may be positive.
 template <class Coord3>
 bool certainly_above_angle(const Coord3& p0, const Coord3& p1, const Coord3& p2, const Coord3& p3,
-                           double bound_deg)
+                           const Interval_nt<false>& cos_bound_sq)
 {
   using I = Interval_nt<false>;
-  // cos is computed before the rounding mode changes; glibc rounds it to within one ulp: widen by a few.
-  const double c = std::cos(bound_deg * (3.14159265358979323846 / 180.));
-  Protect_FPU_rounding<true> protect;
-  const I cos_bound(c * (1 - 4e-16), c * (1 + 4e-16));
-  const I cos_bound_sq = cos_bound * cos_bound;
   const Tet_normals<I> t = tet_normals<I>(p0, p1, p2, p3);
   if(!(t.six_volume.inf() > 0))
     return false;
@@ -232,6 +227,25 @@ bool certainly_above_angle(const Coord3& p0, const Coord3& p1, const Coord3& p2,
     if(!((top * top - cos_bound_sq * vector_dot(t.n[k], t.n[k]) * vector_dot(t.n[l], t.n[l])).sup() < 0))
       return false;
   }
+  return true;
+}
+
+// Whether every dihedral angle of every tetrahedron in `tets` (each four indices into `points`) is certainly larger
+// than `bound_deg` (in (0, 90)). This is the test behind the enforced angle bound, so it must never accept a
+// tetrahedron below the bound. The cosine and the rounding mode are set once for all of `tets`: per tetrahedron they
+// cost about as much as its test.
+template <class Tetrahedra, class Points>
+bool certainly_above_angle(const Tetrahedra& tets, const Points& points, double bound_deg)
+{
+  using I = Interval_nt<false>;
+  // cos is computed before the rounding mode changes; glibc rounds it to within one ulp: widen by a few.
+  const double c = std::cos(bound_deg * (3.14159265358979323846 / 180.));
+  Protect_FPU_rounding<true> protect;
+  const I cos_bound(c * (1 - 4e-16), c * (1 + 4e-16));
+  const I cos_bound_sq = cos_bound * cos_bound;
+  for(const auto& t : tets)
+    if(!certainly_above_angle(points[t[0]], points[t[1]], points[t[2]], points[t[3]], cos_bound_sq))
+      return false;
   return true;
 }
 
