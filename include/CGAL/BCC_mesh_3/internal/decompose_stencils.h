@@ -420,21 +420,16 @@ void decompose_stencils(const Lattice& lattice, const std::vector<std::int8_t>& 
   });
   cuts = Cut_points();
 
-  // std::vector's resize zeroes serially: the three arrays are filled side by side. The nodes in one loop too: the
-  // first touch of their pages from two threads at once took longer than from one (bunny00 at depth 7).
-  parallel_invoke(
-    [&] {
-      reserve_in_huge_pages(soup.tetrahedra, tet_offset[blocks]);
-      soup.tetrahedra.resize(tet_offset[blocks]);
-    },
-    [&] {
-      reserve_in_huge_pages(soup.subdomain_indices, tet_offset[blocks]);
-      soup.subdomain_indices.resize(tet_offset[blocks]);
-    },
-    [&] {
-      for(std::size_t v = 0; v < lattice.nodes.size(); ++v)
-        soup.points[v] = Point_3(lattice.nodes[v][0], lattice.nodes[v][1], lattice.nodes[v][2]);
-    });
+  parallel_for_blocks(lattice.nodes.size(), [&](std::size_t first, std::size_t last) {
+    for(std::size_t v = first; v < last; ++v)
+      soup.points[v] = Point_3(lattice.nodes[v][0], lattice.nodes[v][1], lattice.nodes[v][2]);
+  });
+  // Zeroed in one thread (std::vector's resize): zeroing the three arrays side by side was 2-3 times slower in
+  // some runs on two threads (bunny00 at depth 7; their first touch from two threads at once).
+  reserve_in_huge_pages(soup.tetrahedra, tet_offset[blocks]);
+  reserve_in_huge_pages(soup.subdomain_indices, tet_offset[blocks]);
+  soup.tetrahedra.resize(tet_offset[blocks]);
+  soup.subdomain_indices.resize(tet_offset[blocks]);
   parallel_for_blocks(blocks, [&](std::size_t first, std::size_t last) {
     for(std::size_t b = first; b < last; ++b)
     {

@@ -22,7 +22,6 @@
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_invoke.h>
 #include <tbb/parallel_sort.h>
 #include <tbb/task_arena.h>
 #endif
@@ -61,19 +60,6 @@ void parallel_for_blocks(std::size_t n, const F& f, std::size_t grain = parallel
 #endif
   if(n > 0)
     f(std::size_t(0), n);
-}
-
-// Runs f(), g() and h(), concurrently when threads allow; they must touch disjoint data.
-template <class F, class G, class H>
-void parallel_invoke(const F& f, const G& g, const H& h)
-{
-#ifdef CGAL_LINKED_WITH_TBB
-  tbb::parallel_invoke(f, g, h);
-#else
-  f();
-  g();
-  h();
-#endif
 }
 
 // The items block(begin, end, out) appends for the blocks of [0, n), concatenated in index order
