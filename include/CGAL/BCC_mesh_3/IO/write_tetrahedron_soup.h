@@ -7,7 +7,7 @@
 #define CGAL_BCC_MESH_3_IO_WRITE_TETRAHEDRON_SOUP_H
 
 #include <CGAL/BCC_mesh_3/Tetrahedron_soup.h>
-#include <CGAL/BCC_mesh_3/internal/huge_pages.h>
+#include <CGAL/BCC_mesh_3/internal/adjacency.h>
 #include <CGAL/BCC_mesh_3/internal/parallel.h>
 
 #include <CGAL/config.h>
@@ -15,11 +15,11 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <charconv>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
-#include <numeric>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -97,11 +97,12 @@ struct Boundary_triangle
 // The triangles of the written tetrahedra whose other side has another subdomain index (or no written
 // tetrahedron), each once, oriented with its normal pointing out of the side with the smaller nonzero index,
 // in order of (tetrahedron, face) of that side. Found by sorting the four faces of every written tetrahedron by
-// their sorted vertex triple: filed under their smallest vertex (a counting sort), then sorted per vertex, in
-// parallel, since one sort of all of them took most of the writing (bunny00 at depth 7). False if a triangle is
-// shared by more than two written tetrahedra.
+// their sorted vertex triple: filed under their smallest vertex (rows of an Adjacency), then sorted and matched per
+// vertex, in parallel, since one sort of all of them took most of the writing (bunny00 at depth 7). False if a
+// triangle is shared by more than two written tetrahedra.
 inline bool boundary_triangles(const Written_soup& w, std::vector<Boundary_triangle>& result)
 {
+  namespace bi = CGAL::BCC_mesh_3::internal;
   struct Record
   {
     std::uint32_t b, c; // the sorted vertex triple but its smallest vertex, the one it is filed under
@@ -111,57 +112,60 @@ inline bool boundary_triangles(const Written_soup& w, std::vector<Boundary_trian
   };
   if(w.tets.size() > (std::numeric_limits<std::uint32_t>::max)() / 4)
     return false;
-  const auto sorted_face = [&w](const std::size_t t, const int k) {
-    std::uint32_t x = w.tets[t][soup_outward_face[k][0]], y = w.tets[t][soup_outward_face[k][1]],
-                  z = w.tets[t][soup_outward_face[k][2]];
+  const auto sorted_face = [&w](const std::size_t face) {
+    const std::array<std::uint32_t, 4>& T = w.tets[face / 4];
+    const int* o = soup_outward_face[face % 4];
+    std::uint32_t x = T[o[0]], y = T[o[1]], z = T[o[2]];
     if(x > y) std::swap(x, y);
     if(y > z) std::swap(y, z);
     if(x > y) std::swap(x, y);
     return std::array<std::uint32_t, 3>{x, y, z};
   };
-  const std::size_t n = w.vertices.size();
-  std::vector<std::uint32_t> start(n + 1, 0); // the records filed under v: [start[v], start[v + 1])
-  for(std::size_t t = 0; t < w.tets.size(); ++t)
-    for(int k = 0; k < 4; ++k)
-      ++start[sorted_face(t, k)[0] + 1];
-  std::partial_sum(start.begin(), start.end(), start.begin());
-  std::vector<Record> records = CGAL::BCC_mesh_3::internal::vector_in_huge_pages<Record>(4 * w.tets.size());
-  {
-    std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
-    for(std::size_t t = 0; t < w.tets.size(); ++t)
-      for(int k = 0; k < 4; ++k)
-      {
-        const std::array<std::uint32_t, 3> f = sorted_face(t, k);
-        records[next[f[0]]++] = Record{f[1], f[2], std::uint32_t(4 * t + k)};
-      }
-  }
-  CGAL::BCC_mesh_3::internal::parallel_for_blocks(n, [&](std::size_t first, std::size_t last) {
-    for(std::size_t v = first; v < last; ++v)
-      std::sort(records.begin() + start[v], records.begin() + start[v + 1]);
+  const bi::Adjacency filed(w.vertices.size(), [&](auto&& add) {
+    for(std::size_t f = 0; f < 4 * w.tets.size(); ++f)
+      add(sorted_face(f)[0], f);
   });
+  std::atomic<bool> manifold{true};
   // (face written from, label), collected then sorted by face for a deterministic, tetrahedron-ordered output
-  std::vector<std::pair<std::uint32_t, long long> > faces;
-  for(std::size_t v = 0; v < n; ++v)
-    for(std::size_t r = start[v]; r < start[v + 1];)
-    {
-      std::size_t e = r + 1;
-      while(e < start[v + 1] && records[e].same_triangle(records[r]))
-        ++e;
-      if(e - r > 2)
-        return false;
-      const std::uint32_t f = records[r].face;
-      const int lf = w.labels[f / 4];
-      if(e - r == 1)
-        faces.emplace_back(f, patch_label(lf, 0));
-      else
+  std::vector<std::pair<std::uint32_t, long long> > faces = bi::parallel_gather<std::pair<std::uint32_t, long long> >(
+    w.vertices.size(), [&](std::size_t first, std::size_t last, std::vector<std::pair<std::uint32_t, long long> >& out) {
+      std::vector<Record> row;
+      for(std::size_t v = first; v < last; ++v)
       {
-        const std::uint32_t g = records[r + 1].face;
-        const int lg = w.labels[g / 4];
-        if(lf != lg)
-          faces.emplace_back(lf < lg ? f : g, patch_label(lf, lg));
+        row.clear();
+        for(const bi::Adjacency::Item* f = filed.begin(v); f != filed.end(v); ++f)
+        {
+          const std::array<std::uint32_t, 3> t = sorted_face(*f);
+          row.push_back(Record{t[1], t[2], *f});
+        }
+        std::sort(row.begin(), row.end());
+        for(std::size_t r = 0; r < row.size();)
+        {
+          std::size_t e = r + 1;
+          while(e < row.size() && row[e].same_triangle(row[r]))
+            ++e;
+          if(e - r > 2)
+          {
+            manifold = false;
+            return;
+          }
+          const std::uint32_t f = row[r].face;
+          const int lf = w.labels[f / 4];
+          if(e - r == 1)
+            out.emplace_back(f, patch_label(lf, 0));
+          else
+          {
+            const std::uint32_t g = row[r + 1].face;
+            const int lg = w.labels[g / 4];
+            if(lf != lg)
+              out.emplace_back(lf < lg ? f : g, patch_label(lf, lg));
+          }
+          r = e;
+        }
       }
-      r = e;
-    }
+    });
+  if(!manifold)
+    return false;
   std::sort(faces.begin(), faces.end());
   result.clear();
   result.reserve(faces.size());
