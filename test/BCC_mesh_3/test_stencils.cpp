@@ -19,9 +19,12 @@
 #include <CGAL/BCC_mesh_3/internal/build_bcc_lattice.h>
 #include <CGAL/BCC_mesh_3/internal/decompose_stencils.h>
 #include <CGAL/BCC_mesh_3/internal/dihedral_angles.h>
+#include <CGAL/BCC_mesh_3/internal/predicates.h>
 #include <CGAL/BCC_mesh_3/internal/stencil_table.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Exact_rational.h>
+#include <CGAL/determinant.h>
 
 #include "stored_certificate.h"
 
@@ -686,6 +689,58 @@ TEST(BCC_stencils, certificate_rows_of_uncut_patterns_match_the_lattice_shapes)
     ++uncut_rows;
   }
   EXPECT_EQ(uncut_rows, 62u); // 31 uncut patterns for each class
+}
+
+// ---- the exact comparisons of cut positions (predicates.h) -------------------------------------------------------
+
+// t = a / (a + b) from `from_inside`'s end, in rationals, by CGAL's determinant rather than predicates.h's expansion.
+CGAL::Exact_rational exact_position(const I::Crossing_parameter& c, const bool from_inside)
+{
+  using Q = CGAL::Exact_rational;
+  const auto det = [&](const Coord3& x) -> Q {
+    const auto d = [&](int i, int k) -> Q { return Q(c.plane[i][k]) - Q(c.plane[0][k]); };
+    const auto e = [&](int k) -> Q { return Q(x[k]) - Q(c.plane[0][k]); };
+    return CGAL::abs(CGAL::determinant(d(1, 0), d(1, 1), d(1, 2), d(2, 0), d(2, 1), d(2, 2), e(0), e(1), e(2)));
+  };
+  const Q a = det(c.p), b = det(c.q);
+  return (from_inside ? a : b) / (a + b);
+}
+
+// Crossings of edges from p to points of the plane z = 1 with a plane z = h given by three points of unrelated
+// coordinates: every such edge is cut at exactly h from p, which the interval filter cannot see (the compared
+// difference is 0), so the exact fallback decides.
+I::Crossing_parameter level_crossing(const Coord3& q, const double h, std::mt19937& rng)
+{
+  std::uniform_real_distribution<double> u(-1.7, 2.3);
+  return I::Crossing_parameter({0.1, -0.3, 0.}, q, {Coord3{u(rng), u(rng), h}, Coord3{u(rng), u(rng), h},
+                                                     Coord3{u(rng), u(rng), h}});
+}
+
+TEST(BCC_predicates, cut_position_comparisons_are_exact_on_ties_and_near_ties)
+{
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> u(-1., 1.);
+  std::size_t ties = 0;
+  for(int k = 0; k < 500; ++k)
+  {
+    const double h = (k % 5 == 0) ? 0.2 : std::uniform_real_distribution<double>(0.05, 0.95)(rng);
+    const I::Crossing_parameter c1 = level_crossing({u(rng), u(rng), 1.}, h, rng);
+    // the same plane for a tie, a plane one ulp higher or lower for a near tie
+    const double h2 = (k % 3 == 0) ? h : (k % 3 == 1 ? std::nextafter(h, 1.) : std::nextafter(h, 0.));
+    const I::Crossing_parameter c2 = level_crossing({u(rng), u(rng), 1.}, h2, rng);
+    for(const bool from1 : {true, false})
+      for(const bool from2 : {true, false})
+      {
+        const CGAL::Comparison_result expected = CGAL::compare(exact_position(c1, from1), exact_position(c2, from2));
+        ASSERT_EQ(I::compare_positions(c1, from1, c2, from2), expected) << k << " " << from1 << from2;
+        ties += (expected == CGAL::EQUAL);
+      }
+    for(const bool from : {true, false})
+      ASSERT_EQ(I::compare_position_to_lambda(c1, from, 0.2), CGAL::compare(exact_position(c1, from),
+                                                                            CGAL::Exact_rational(0.2)))
+        << k << " " << from;
+  }
+  EXPECT_GT(ties, 300u); // the exact fallback was exercised
 }
 
 } // namespace

@@ -8,10 +8,11 @@
 
 #include <CGAL/BCC_mesh_3/internal/types.h>
 
-#include <CGAL/Interval_nt.h>
-#include <CGAL/number_utils.h>
 #include <CGAL/Exact_rational.h>
+#include <CGAL/Interval_nt.h>
+#include <CGAL/Number_types/internal/Exact_type_selector.h>
 #include <CGAL/enum.h>
+#include <CGAL/number_utils.h>
 
 #include <algorithm>
 #include <array>
@@ -21,12 +22,18 @@ namespace CGAL {
 namespace BCC_mesh_3 {
 namespace internal {
 
+// The exact number type of the signs that the interval filters leave undecided: products of differences of doubles
+// need no division, and CGAL's choice for that (Mpzf with GMP, as in Epick's own predicates) does without the
+// rationals' normalisation (fandisk at depth 5: the quad diagonals' exact comparisons were 16% of the run with
+// Exact_rational).
+using Exact_ring = ::CGAL::internal::Exact_ring_selector<double>::Type;
+
 // The position of a cut point on a lattice edge from its inside end `p` to its outside end `q`:
 // t = a / (a + b), with a = |orient(T, p)| and b = |orient(T, q)| the orientation determinants of
 // the edge ends against a plane T through three double points (the input triangle crossed). Both are
 // strictly positive for a proper crossing. Keeping the determinants instead of t lets every
 // comparison that decides topology (snap or not, which quad diagonal) be an exact sign of a
-// polynomial in the input doubles: an interval filter first, exact rationals when it cannot decide.
+// polynomial in the input doubles: an interval filter first, exact arithmetic (Exact_ring) when it cannot decide.
 struct Crossing_parameter
 {
   Coord3 p, q;                    // edge ends: inside, outside
@@ -57,8 +64,10 @@ struct Crossing_parameter
     return ax * (by * cz - bz * cy) - ay * (bx * cz - bz * cx) + az * (bx * cy - by * cx);
   }
 
-  Exact_rational exact_a() const { return CGAL::abs(orientation_determinant<Exact_rational>(p)); }
-  Exact_rational exact_b() const { return CGAL::abs(orientation_determinant<Exact_rational>(q)); }
+  template <class NT>
+  NT exact_a() const { return CGAL::abs(orientation_determinant<NT>(p)); }
+  template <class NT>
+  NT exact_b() const { return CGAL::abs(orientation_determinant<NT>(q)); }
 
   // t from the inside end, for constructing the cut point (no decision depends on it): the middle of the
   // filtered quotient when that is narrower than t_tolerance, else the exact quotient rounded once. Either way
@@ -69,8 +78,8 @@ struct Crossing_parameter
     const Interval_nt<false> t_interval = a / (a + b);
     if(t_interval.sup() - t_interval.inf() < t_tolerance)
       return CGAL::to_double(t_interval);
-    const Exact_rational ea = exact_a();
-    return CGAL::to_double(ea / (ea + exact_b()));
+    const Exact_rational ea = exact_a<Exact_rational>();
+    return CGAL::to_double(ea / (ea + exact_b<Exact_rational>()));
   }
 };
 
@@ -113,11 +122,11 @@ inline Comparison_result compare_position_to_lambda(const Crossing_parameter& c,
     if(is_certain(s))
       return Comparison_result(get_certain(s));
   }
-  const Exact_rational l(lambda);
-  const Exact_rational ea = c.exact_a(), eb = c.exact_b();
-  const Exact_rational& near = from_inside ? ea : eb;
-  const Exact_rational& far = from_inside ? eb : ea;
-  return Comparison_result(CGAL::sign((Exact_rational(1) - l) * near - l * far));
+  const Exact_ring l(lambda);
+  const Exact_ring ea = c.exact_a<Exact_ring>(), eb = c.exact_b<Exact_ring>();
+  const Exact_ring& near = from_inside ? ea : eb;
+  const Exact_ring& far = from_inside ? eb : ea;
+  return Comparison_result(CGAL::sign((Exact_ring(1) - l) * near - l * far));
 }
 
 // Compares the positions of two crossings, each measured from the end selected by its flag
@@ -136,11 +145,12 @@ inline Comparison_result compare_positions(const Crossing_parameter& c1, bool fr
     if(is_certain(s))
       return Comparison_result(get_certain(s));
   }
-  const Exact_rational a1 = c1.exact_a(), b1 = c1.exact_b(), a2 = c2.exact_a(), b2 = c2.exact_b();
-  const Exact_rational& x1 = from_inside_1 ? a1 : b1;
-  const Exact_rational& y1 = from_inside_1 ? b1 : a1;
-  const Exact_rational& x2 = from_inside_2 ? a2 : b2;
-  const Exact_rational& y2 = from_inside_2 ? b2 : a2;
+  const Exact_ring a1 = c1.exact_a<Exact_ring>(), b1 = c1.exact_b<Exact_ring>(), a2 = c2.exact_a<Exact_ring>(),
+                   b2 = c2.exact_b<Exact_ring>();
+  const Exact_ring& x1 = from_inside_1 ? a1 : b1;
+  const Exact_ring& y1 = from_inside_1 ? b1 : a1;
+  const Exact_ring& x2 = from_inside_2 ? a2 : b2;
+  const Exact_ring& y2 = from_inside_2 ? b2 : a2;
   return Comparison_result(CGAL::sign(x1 * y2 - x2 * y1));
 }
 
