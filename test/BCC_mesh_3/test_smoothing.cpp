@@ -32,6 +32,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -296,8 +298,23 @@ TEST(BCC_smoothing, corner_tree_finds_the_nearest_triangle_after_moves)
       longest2 = std::max(longest2, CGAL::squared_distance(t.vertex(i), t.vertex(i + 1)));
   }
   ASSERT_EQ(degenerate, 2u);
-  EXPECT_EQ(now.longest_edge(), std::sqrt(longest2));
-  const double reach = now.longest_edge() + tree.drift(points);
+  EXPECT_EQ(now.corner_reach(), std::sqrt(longest2 / 3));
+  // every point of a triangle is within the corner reach of one of its corners
+  std::uniform_real_distribution<double> unit(0, 1);
+  for(std::size_t f = 0; f < triangles.size(); ++f)
+    for(int k = 0; k < 20 && !now.is_degenerate(f); ++k)
+    {
+      double a = unit(rng), b = unit(rng);
+      if(a + b > 1)
+        std::tie(a, b) = std::make_pair(1 - a, 1 - b);
+      const K::Triangle_3 t = now.triangle(f);
+      const K::Point_3 x = t.vertex(0) + a * (t.vertex(1) - t.vertex(0)) + b * (t.vertex(2) - t.vertex(0));
+      double d2 = std::numeric_limits<double>::infinity();
+      for(int i = 0; i < 3; ++i)
+        d2 = std::min(d2, CGAL::squared_distance(x, t.vertex(i)));
+      EXPECT_LE(std::sqrt(d2), now.corner_reach()) << f;
+    }
+  const double reach = now.corner_reach() + tree.drift(points);
 
   std::uniform_real_distribution<double> in_box(-3, double(n) + 2);
   for(int k = 0; k < 2000; ++k)
@@ -323,6 +340,23 @@ TEST(BCC_smoothing, corner_tree_finds_the_nearest_triangle_after_moves)
     for(const std::size_t hint : {first, random_hint, std::size_t(-1)})
       EXPECT_EQ(tree.nearest(q, hint, reach, now).second, nearest) << "query " << k << ", hint " << hint;
   }
+}
+
+// The corner reach is tight: just above the centre of an equilateral triangle, whose corners are all at exactly the
+// longest edge over sqrt(3) from it, the search must still reach them, though a small triangle slightly farther away
+// has its corners much nearer. A reach 1% shorter returns the small triangle.
+TEST(BCC_smoothing, corner_tree_reaches_the_corners_of_a_large_triangle_below_the_query)
+{
+  const double h = std::sqrt(3.), c = h / 3;
+  const std::vector<K::Point_3> points = {{0, 0, 0},         {2, 0, 0},         {1, h, 0},
+                                          {0.995, c - 0.003, 0.005}, {1.005, c - 0.003, 0.005}, {1, c + 0.005, 0.005}};
+  const std::vector<std::array<std::size_t, 3> > triangles = {{0, 1, 2}, {3, 4, 5}};
+  const BCC::internal::Adjacency vertex_triangles = BI::triangles_around_vertices(points.size(), triangles);
+  const BCC::internal::Boundary_corner_tree<K::Point_3> tree(points, triangles, vertex_triangles);
+  const BI::Current_triangles<K::Point_3> now(points, triangles);
+  const K::Point_3 q(1, c, 0.002); // 0.002 from the large triangle, 0.003 from the small one
+  for(const std::size_t hint : {std::size_t(0), std::size_t(1)})
+    EXPECT_EQ(tree.nearest(q, hint, now.corner_reach() + tree.drift(points), now).second, 0u) << "hint " << hint;
 }
 
 TEST(BCC_smoothing, zero_iterations_is_no_smoothing)

@@ -176,7 +176,7 @@ class Current_triangles
   const std::vector<std::array<std::size_t, 3> >& m_triangles;
   std::vector<char> m_degenerate;
   bool m_all_degenerate = true;
-  double m_longest_edge = 0;
+  double m_corner_reach = 0;
 
 public:
   Current_triangles(const std::vector<Point_3>& points, const std::vector<std::array<std::size_t, 3> >& triangles)
@@ -193,7 +193,9 @@ public:
       for(int i = 0; i < 3; ++i)
         longest2 = (std::max)(longest2, CGAL::to_double(CGAL::squared_distance(t.vertex(i), t.vertex(i + 1))));
     }
-    m_longest_edge = std::sqrt(longest2);
+    // Every point of a triangle lies within its circumradius of a corner if no angle is obtuse, else within half its
+    // longest edge; both are at most the longest edge over sqrt(3).
+    m_corner_reach = std::sqrt(longest2 / 3);
   }
 
   Triangle triangle(const std::size_t f) const
@@ -202,8 +204,9 @@ public:
   }
   bool is_degenerate(const std::size_t f) const { return m_degenerate[f] != 0; }
   bool all_degenerate() const { return m_all_degenerate; }
-  // of the triangles that are not degenerate, the only ones a search considers
-  double longest_edge() const { return m_longest_edge; }
+  // The farthest a point of a triangle can lie from the nearest of its corners, of the triangles that are not
+  // degenerate, the only ones a search considers.
+  double corner_reach() const { return m_corner_reach; }
 };
 
 // The boundary triangle nearest to a point, for the pulls: a k-d tree over the triangles' corners as they were when
@@ -303,9 +306,9 @@ public:
 
   // The closest point to q on the triangles `now` (not all degenerate) and the triangle holding it, the smallest of
   // those as near. `hint`: a triangle, or none (a degenerate one counts as none). A point of a triangle within d of
-  // q now has the triangle's corners within d + `reach` of q when the tree was built, `reach` the longest edge of
+  // q now has a corner of the triangle within d + `reach` of q when the tree was built, `reach` the corner reach of
   // `now` plus the drift, so the nearest triangle is around the corners the tree finds within the hint's distance
-  // plus `reach`.
+  // plus `reach`. A triangle with several corners found is measured once.
   std::pair<Point, std::size_t> nearest(const Point& q, const std::size_t hint, const double reach,
                                         const Current_triangles<Point>& now) const
   {
@@ -317,12 +320,16 @@ public:
         (std::sqrt(CGAL::to_double(CGAL::squared_distance(q, now.triangle(hint)))) + reach) * (1 + 1e-9);
       std::vector<std::size_t> found;
       m_tree.search(std::back_inserter(found), Fuzzy_sphere<Traits>(q, r, 0., m_tree.traits()));
+      std::vector<Adjacency::Item> around;
       for(const std::size_t k : found)
       {
         const std::size_t v = m_corners[k];
-        for(const Adjacency::Item* f = m_vertex_triangles.begin(v); f != m_vertex_triangles.end(v); ++f)
-          best.offer(*f);
+        around.insert(around.end(), m_vertex_triangles.begin(v), m_vertex_triangles.end(v));
       }
+      std::sort(around.begin(), around.end());
+      around.erase(std::unique(around.begin(), around.end()), around.end());
+      for(const Adjacency::Item f : around)
+        best.offer(f);
     }
     if(best.triangle == m_triangles.size()) // no hint, or a `reach` too short to reach the hint's corners: all
       for(std::size_t f = 0; f < m_triangles.size(); ++f)
@@ -588,7 +595,7 @@ class Boundary_smoother
       return result;
     // (closest point, boundary triangle) per far vertex
     std::vector<std::pair<Point, std::size_t> > hits(far.size());
-    const double reach = now.longest_edge() + (first_call ? 0. : m_pull_tree->drift(m_soup.points));
+    const double reach = now.corner_reach() + (first_call ? 0. : m_pull_tree->drift(m_soup.points));
     parallel_for_blocks(far.size(), [&](std::size_t first, std::size_t last) {
       for(std::size_t k = first; k < last; ++k)
         hits[k] = m_pull_tree->nearest(input_point(far[k]), hint_of(far[k]), reach, now);
