@@ -249,7 +249,8 @@ class Boundary_corner_tree
     return result;
   }
   // The nearest to a point of the triangles offered so far, the smallest of those as near; degenerate ones are
-  // skipped.
+  // skipped, and so are those whose bounding box is farther than the nearest so far (by more than the distances'
+  // rounding): a triangle is no nearer than its box, and a box's distance costs a tenth of a triangle's.
   struct Nearest_so_far
   {
     const Point& q;
@@ -261,12 +262,27 @@ class Boundary_corner_tree
     {
       if(now.is_degenerate(f))
         return;
-      const double d = CGAL::to_double(CGAL::squared_distance(q, now.triangle(f)));
+      const typename Kernel::Triangle_3 t = now.triangle(f);
+      if(box_squared_distance(t) > d2 * (1 + 1e-9))
+        return;
+      const double d = CGAL::to_double(CGAL::squared_distance(q, t));
       if(d < d2 || (d == d2 && f < triangle))
       {
         triangle = f;
         d2 = d;
       }
+    }
+    double box_squared_distance(const typename Kernel::Triangle_3& t) const
+    {
+      double result = 0;
+      for(int i = 0; i < 3; ++i)
+      {
+        const double x = CGAL::to_double(q[i]);
+        const double a = CGAL::to_double(t[0][i]), b = CGAL::to_double(t[1][i]), c = CGAL::to_double(t[2][i]);
+        const double gap = (std::max)({(std::min)({a, b, c}) - x, x - (std::max)({a, b, c}), 0.});
+        result += gap * gap;
+      }
+      return result;
     }
   };
 
@@ -308,7 +324,7 @@ public:
   // those as near. `hint`: a triangle, or none (a degenerate one counts as none). A point of a triangle within d of
   // q now has a corner of the triangle within d + `reach` of q when the tree was built, `reach` the corner reach of
   // `now` plus the drift, so the nearest triangle is around the corners the tree finds within the hint's distance
-  // plus `reach`. A triangle with several corners found is measured once.
+  // plus `reach`.
   std::pair<Point, std::size_t> nearest(const Point& q, const std::size_t hint, const double reach,
                                         const Current_triangles<Point>& now) const
   {
@@ -320,16 +336,12 @@ public:
         (std::sqrt(CGAL::to_double(CGAL::squared_distance(q, now.triangle(hint)))) + reach) * (1 + 1e-9);
       std::vector<std::size_t> found;
       m_tree.search(std::back_inserter(found), Fuzzy_sphere<Traits>(q, r, 0., m_tree.traits()));
-      std::vector<Adjacency::Item> around;
       for(const std::size_t k : found)
       {
         const std::size_t v = m_corners[k];
-        around.insert(around.end(), m_vertex_triangles.begin(v), m_vertex_triangles.end(v));
+        for(const Adjacency::Item* f = m_vertex_triangles.begin(v); f != m_vertex_triangles.end(v); ++f)
+          best.offer(*f);
       }
-      std::sort(around.begin(), around.end());
-      around.erase(std::unique(around.begin(), around.end()), around.end());
-      for(const Adjacency::Item f : around)
-        best.offer(f);
     }
     if(best.triangle == m_triangles.size()) // no hint, or a `reach` too short to reach the hint's corners: all
       for(std::size_t f = 0; f < m_triangles.size(); ++f)
