@@ -249,8 +249,9 @@ class Boundary_corner_tree
     return result;
   }
   // The nearest to a point of the triangles offered so far, the smallest of those as near; degenerate ones are
-  // skipped, and so are those whose bounding box is farther than the nearest so far (by more than the distances'
-  // rounding): a triangle is no nearer than its box, and a box's distance costs a tenth of a triangle's.
+  // skipped, and so are those whose bounding box is farther than the nearest so far (by a relative 1e-9, for the
+  // rounding): a triangle is no nearer than its box, whose distance takes a few operations against a projection's
+  // case analysis.
   struct Nearest_so_far
   {
     const Point& q;
