@@ -735,10 +735,12 @@ TEST(BCC_predicates, cut_position_comparisons_are_exact_on_ties_and_near_ties)
         ASSERT_EQ(I::compare_positions(c1, from1, c2, from2), expected) << k << " " << from1 << from2;
         ties += (expected == CGAL::EQUAL);
       }
-    for(const bool from : {true, false})
-      ASSERT_EQ(I::compare_position_to_lambda(c1, from, 0.2), CGAL::compare(exact_position(c1, from),
-                                                                            CGAL::Exact_rational(0.2)))
-        << k << " " << from;
+    // c1 at lambda = 0.2 exactly is a tie, c2 one ulp off a near tie
+    for(const I::Crossing_parameter* c : {&c1, &c2})
+      for(const bool from : {true, false})
+        ASSERT_EQ(I::compare_position_to_lambda(*c, from, 0.2), CGAL::compare(exact_position(*c, from),
+                                                                              CGAL::Exact_rational(0.2)))
+          << k << " " << from;
   }
   EXPECT_GT(ties, 300u); // the exact fallback was exercised
 }
