@@ -15,6 +15,7 @@
 #include "test_soups.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Exact_rational.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <gtest/gtest.h>
@@ -260,6 +261,106 @@ TEST(DihedralAngles, AnglesUpToALimitAreExactlyThoseAtMostIt)
     }
   }
   EXPECT_GT(reported, 10000u);
+}
+
+// The angle-bound test in exact rationals on the given doubles: every dihedral angle larger than the angle whose
+// squared cosine is `cos_sq` (the filter's inequality, with no rounding anywhere).
+bool exactly_above_angle(const std::array<CGAL::BCC_mesh_3::internal::Coord3, 4>& p, const double cos_sq)
+{
+  namespace I = CGAL::BCC_mesh_3::internal;
+  using Q = CGAL::Exact_rational;
+  using V = std::array<Q, 3>;
+  const auto sub = [&](const std::size_t a, const std::size_t b) {
+    V d;
+    for(std::size_t k = 0; k < 3; ++k)
+      d[k] = Q(p[a][k]) - Q(p[b][k]);
+    return d;
+  };
+  const auto cross = [](const V& a, const V& b) {
+    V c;
+    c[0] = a[1] * b[2] - a[2] * b[1];
+    c[1] = a[2] * b[0] - a[0] * b[2];
+    c[2] = a[0] * b[1] - a[1] * b[0];
+    return c;
+  };
+  const auto dot = [](const V& a, const V& b) {
+    Q d = a[0] * b[0];
+    d += a[1] * b[1];
+    d += a[2] * b[2];
+    return d;
+  };
+  const V e01 = sub(1, 0), e02 = sub(2, 0), e03 = sub(3, 0), e12 = sub(2, 1), e13 = sub(3, 1);
+  const std::array<V, 4> n = {cross(e12, e13), cross(e02, e03), cross(e01, e03), cross(e01, e02)};
+  if(!(dot(n[3], e03) > 0))
+    return false;
+  for(int e = 0; e < 6; ++e)
+  {
+    const int k = I::tet_edge_faces[e][0], l = I::tet_edge_faces[e][1];
+    const V& nk = n[std::size_t(k)];
+    const V& nl = n[std::size_t(l)];
+    const Q lhs = -(I::face_normal_sign[k] * I::face_normal_sign[l]) * dot(nk, nl);
+    if(lhs > 0 && !(lhs * lhs < Q(cos_sq) * dot(nk, nk) * dot(nl, nl)))
+      return false;
+  }
+  return true;
+}
+
+// The double filter in front of the angle bound's interval test must never accept a tetrahedron that exact
+// arithmetic rejects, near ties included (bounds from a relative 1e-6 to one ulp on either side of each tetrahedron's
+// own smallest angle; the needles' errors reach past the filter's bound when that bound is 0), and must decide the clear
+// cases, or it would only move the cost.
+TEST(DihedralAngles, AngleBoundFilterNeverAcceptsWhatExactArithmeticRejects)
+{
+  namespace I = CGAL::BCC_mesh_3::internal;
+  std::mt19937_64 random(20261219);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::size_t near_ties = 0, left_to_the_intervals = 0, clear = 0, clear_decided = 0;
+  for(int i = 0; i < 4000; ++i)
+  {
+    std::array<I::Coord3, 4> t = random_tetrahedron(random);
+    if(i % 4 == 1) // near-flat
+      for(int k = 0; k < 3; ++k)
+        t[3][k] = (t[0][k] + t[1][k] + t[2][k]) / 3 + 1e-7 * unit(random);
+    if(i % 4 == 2) // a needle: corners 2 and 3 near the line of corners 0 and 1, so that the faces at edge 01 are
+                   // tiny and their normals carry large relative rounding errors
+      for(int k = 0; k < 3; ++k)
+      {
+        t[2][k] = t[0][k] + 0.3 * (t[1][k] - t[0][k]) + 1e-6 * unit(random);
+        t[3][k] = t[0][k] + 0.7 * (t[1][k] - t[0][k]) + 1e-6 * unit(random);
+      }
+    if(i % 4 == 3) // scaled and offset
+      for(auto& p : t)
+        for(double& c : p)
+          c = c * 1e-6 + 1e6;
+    const double m = I::min_dihedral_angle_deg(t[0], t[1], t[2], t[3]);
+    const double own = std::cos(m * CGAL_PI / 180) * std::cos(m * CGAL_PI / 180);
+    // around the tie at the tetrahedron's own smallest angle, from far to one ulp, on both sides
+    std::vector<double> near = {own, std::nextafter(own, 0.), std::nextafter(own, 2.)};
+    for(double offset = 1e-6; offset > 1e-16; offset /= 10)
+    {
+      near.push_back(own * (1 + offset));
+      near.push_back(own * (1 - offset));
+    }
+    for(const double cos_sq : near)
+    {
+      const bool accepted = I::certainly_above_angle_by_error_bound(t[0], t[1], t[2], t[3], cos_sq);
+      const bool exact = exactly_above_angle(t, cos_sq);
+      ASSERT_FALSE(accepted && !exact) << "tetrahedron " << i << ", squared cosine " << cos_sq;
+      ++near_ties;
+      left_to_the_intervals += exact && !accepted;
+    }
+    // the random and the scaled ones clearly above a 5.72-degree bound: the filter must decide (slivers and needles,
+    // whose tiny faces' normals have large relative errors, may go to the intervals)
+    if((i % 4 == 0 || i % 4 == 3) && m > 5.72 * 1.01)
+    {
+      const double c = std::cos(5.72 * CGAL_PI / 180);
+      ++clear;
+      clear_decided += I::certainly_above_angle_by_error_bound(t[0], t[1], t[2], t[3], c * c);
+    }
+  }
+  EXPECT_GT(left_to_the_intervals, near_ties / 10) << "the near ties did not reach the filter's limit";
+  ASSERT_GT(clear, 500u);
+  EXPECT_GE(double(clear_decided), 0.99 * double(clear));
 }
 
 TEST(BuildC3t3, KuhnCubeOneTetrahedronLabelled)

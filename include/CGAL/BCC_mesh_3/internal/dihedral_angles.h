@@ -204,6 +204,57 @@ double min_dihedral_angle_deg(const Coord3& p0, const Coord3& p1, const Coord3& 
   return min_dihedral_angle_deg_capped(p0, p1, p2, p3, 180., -1.);
 }
 
+// The interval test below, first in plain double with an a priori bound on its rounding error, which decides all but
+// the near ties at a fraction of the intervals' cost (37% of the snap stage was the interval test, bunny00 at depth 7).
+// True only when every dihedral angle of p0p1p2p3 is certainly larger than the angle whose squared cosine is at least
+// `cos_bound_sq_lower`; false also when the bound leaves it open. Valid in any rounding mode, so each operation's
+// relative error is at most v = 2^-52. With M at least every coordinate difference of the corners (the largest
+// extent of their box):
+// - a normal's coordinate (two products of rounded differences, their difference) is off by at most 8vM^2, and at most
+//   2M^2 in size;
+// - a dot product of two normals (three products of perturbed normals, their rounding, two sums) by at most
+//   3 (4M^2 8vM^2) + 3 v 4M^4 + 2v 12M^4 = 132vM^4 < 3e-14 M^4, to first order;
+// - the six-fold volume (a normal dotted with a rounded difference) by at most 48vM^3 < 1.1e-14 M^3.
+// 1e-12 M^4 and 1e-12 M^3 cover these with a margin of 30 for the higher-order terms and the rounding of M, of the
+// bounds and of the last comparison (which takes a relative 1e-14 more). M within [1e-30, 1e30] keeps M^8 clear of
+// overflow and makes underflow's absolute errors negligible against the bounds; outside it, the intervals decide.
+template <class Coord3>
+bool certainly_above_angle_by_error_bound(const Coord3& p0, const Coord3& p1, const Coord3& p2, const Coord3& p3,
+                                          const double cos_bound_sq_lower)
+{
+  double m = 0;
+  for(int k = 0; k < 3; ++k)
+  {
+    const double lo = (std::min)((std::min)(double(p0[k]), double(p1[k])), (std::min)(double(p2[k]), double(p3[k])));
+    const double hi = (std::max)((std::max)(double(p0[k]), double(p1[k])), (std::max)(double(p2[k]), double(p3[k])));
+    m = (std::max)(m, hi - lo);
+  }
+  if(!(m >= 1e-30 && m <= 1e30))
+    return false;
+  const double m2 = m * m, error_of_dot = 1e-12 * (m2 * m2), error_of_volume = 1e-12 * (m2 * m);
+  const Tet_normals<double> t = tet_normals<double>(p0, p1, p2, p3);
+  if(!(t.six_volume > error_of_volume))
+    return false;
+  std::array<double, 4> squared_length_lower;
+  for(int k = 0; k < 4; ++k)
+  {
+    squared_length_lower[k] = vector_dot(t.n[k], t.n[k]) - error_of_dot;
+    if(!(squared_length_lower[k] > 0))
+      return false;
+  }
+  for(int e = 0; e < 6; ++e)
+  {
+    const int k = tet_edge_faces[e][0], l = tet_edge_faces[e][1];
+    // at least -s n_k.n_l: the cosine's numerator, whose square is compared when it may be positive
+    const double upper = -(face_normal_sign[k] * face_normal_sign[l]) * vector_dot(t.n[k], t.n[l]) + error_of_dot;
+    if(upper <= 0)
+      continue; // the angle is at least 90 degrees
+    if(!(upper * upper < cos_bound_sq_lower * (squared_length_lower[k] * squared_length_lower[l]) * (1 - 1e-14)))
+      return false;
+  }
+  return true;
+}
+
 // Whether every dihedral angle of p0p1p2p3 is certainly larger than the angle whose squared cosine is in
 // `cos_bound_sq`, decided with interval arithmetic on the given doubles: false also when rounding leaves it open.
 // Precondition: the rounding mode is upward (Protect_FPU_rounding), as Interval_nt<false> needs.
@@ -244,7 +295,9 @@ bool certainly_above_angle(const Tetrahedra& tets, const Points& points, double 
   const I cos_bound(c * (1 - 4e-16), c * (1 + 4e-16));
   const I cos_bound_sq = cos_bound * cos_bound;
   for(const auto& t : tets)
-    if(!certainly_above_angle(points[t[0]], points[t[1]], points[t[2]], points[t[3]], cos_bound_sq))
+    if(!certainly_above_angle_by_error_bound(points[t[0]], points[t[1]], points[t[2]], points[t[3]],
+                                             cos_bound_sq.inf()) &&
+       !certainly_above_angle(points[t[0]], points[t[1]], points[t[2]], points[t[3]], cos_bound_sq))
       return false;
   return true;
 }
