@@ -345,6 +345,61 @@ TEST(BCC_smoothing, corner_tree_finds_the_nearest_triangle_after_moves)
 // The corner reach is tight: just above the centre of an equilateral triangle, whose corners are all at exactly the
 // longest edge over sqrt(3) from it, the search must still reach them, though a small triangle slightly farther away
 // has its corners much nearer. A reach 1% shorter returns the small triangle.
+// The rows of input triangles around the boundary vertices (Near_input_triangles) answer the smoothing's
+// closest-point questions as the whole tree would, near their box (from the row) and farther (by the tree).
+// Checked against the tree on a bumpy grid surface, for queries from on the vertex to twice the box's reach away.
+TEST(BCC_smoothing, near_input_triangles_answer_as_the_tree)
+{
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const std::size_t n = 20;
+  const auto height = [](const double x, const double y) { return 2 * std::sin(0.5 * x) * std::cos(0.4 * y); };
+  std::vector<BI::Coord3> grid;
+  for(std::size_t i = 0; i < n; ++i)
+    for(std::size_t j = 0; j < n; ++j)
+    {
+      const double x = double(i) + 0.3 * u(rng), y = double(j) + 0.3 * u(rng);
+      grid.push_back({x, y, height(x, y)});
+    }
+  std::vector<std::array<BI::Coord3, 3> > triangles;
+  for(std::size_t i = 0; i + 1 < n; ++i)
+    for(std::size_t j = 0; j + 1 < n; ++j)
+    {
+      const std::size_t a = i * n + j, b = a + n, c = a + 1, d = b + 1;
+      triangles.push_back({grid[a], grid[b], grid[d]});
+      triangles.push_back({grid[a], grid[d], grid[c]});
+    }
+  const BI::Input_surface<K> input(triangles);
+  std::vector<BI::Coord3> vertices;
+  for(int k = 0; k < 400; ++k)
+  {
+    const double x = 2 + 15 * (u(rng) + 1) / 2, y = 2 + 15 * (u(rng) + 1) / 2;
+    vertices.push_back({x, y, height(x, y) + 0.3 * u(rng)});
+  }
+  const double reach = 0.5;
+  const BI::Near_input_triangles<K> near(input, vertices, reach);
+  const auto distance_to = [](const BI::Coord3& p, const BI::Coord3& q) {
+    return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+  };
+  std::size_t checked = 0;
+  for(std::size_t i = 0; i < vertices.size(); ++i)
+  {
+    const BI::Coord3& v = vertices[i];
+    EXPECT_NEAR(distance_to(v, near.closest_point(i, v)), distance_to(v, input.closest_point(v)), 1e-12) << i;
+    for(const double offset : {0., 0.05, 0.2, 0.5, 1.})
+    {
+      const BI::Coord3 p = {v[0] + offset * u(rng), v[1] + offset * u(rng), v[2] + offset * u(rng)};
+      // a point of the input near p, from up to an offset away
+      const BI::Coord3 hint = input.closest_point({p[0] + offset * u(rng), p[1] + offset * u(rng), p[2]});
+      const double expected = distance_to(p, input.closest_point(p));
+      EXPECT_NEAR(distance_to(p, near.closest_point(i, p, hint)), expected, 1e-12) << i << " offset " << offset;
+      EXPECT_NEAR(near.distance(i, p, hint), expected, 1e-12) << i << " offset " << offset;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 5 * vertices.size());
+}
+
 TEST(BCC_smoothing, corner_tree_reaches_the_corners_of_a_large_triangle_below_the_query)
 {
   const double h = std::sqrt(3.), c = h / 3;

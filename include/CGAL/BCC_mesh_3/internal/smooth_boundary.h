@@ -45,6 +45,7 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Bbox_3.h>
 #include <CGAL/Fuzzy_sphere.h>
 #include <CGAL/Kd_tree.h>
 #include <CGAL/Kernel_traits.h>
@@ -55,11 +56,13 @@
 #include <CGAL/property_map.h>
 
 #include <boost/iterator/counting_iterator.hpp>
+#include <boost/iterator/function_output_iterator.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <iterator>
 #include <limits>
 #include <memory>
@@ -97,6 +100,9 @@ constexpr double pull_tie = 1e-5;
 // offset of 1e6 rounds the input at 1e-10 of the box, and after two iterations the angles of elephant's stars differ
 // by up to 4e-7 degrees. A tie is 250 times that. doc/BCC_mesh_3/decisions.md, "Ties in the smoothing".
 constexpr double angle_tie_deg = 1e-4;
+// Half the side, in mean boundary edge lengths, of the box around a boundary vertex whose input triangles answer its
+// closest-point questions (Near_input_triangles): the smoothing's steps and targets stay within about an edge.
+constexpr double near_input_reach = 1.;
 // A coordinate of the gradient of a star's smallest angle below this many degrees per mean boundary edge length
 // counts as 0: about 1% of the rates of a star's angles, which are tens of degrees per edge length.
 constexpr double gradient_tie_deg = 0.5;
@@ -106,6 +112,22 @@ constexpr double level_step_cos = 1e-3;
 
 template <class Kernel>
 using Triangle_tree = AABB_tree<AABB_traits<Kernel, AABB_triangle_primitive<Kernel, typename std::vector<typename Kernel::Triangle_3>::const_iterator> > >;
+
+// The squared distance from q to the bounding box of triangle t: no more than to t, and a few operations where a
+// projection onto t takes a case analysis.
+template <class Point, class Triangle>
+double squared_distance_to_box_of(const Point& q, const Triangle& t)
+{
+  double result = 0;
+  for(int i = 0; i < 3; ++i)
+  {
+    const double x = CGAL::to_double(q[i]);
+    const double a = CGAL::to_double(t[0][i]), b = CGAL::to_double(t[1][i]), c = CGAL::to_double(t[2][i]);
+    const double gap = (std::max)({(std::min)({a, b, c}) - x, x - (std::max)({a, b, c}), 0.});
+    result += gap * gap;
+  }
+  return result;
+}
 
 // The input surface as the smoothing sees it: closest-point queries (CGAL's AABB tree over the input
 // triangles) and the input's vertices, each once.
@@ -118,13 +140,15 @@ class Input_surface
   std::vector<Coord3> m_vertices;
 
 public:
-  // The triangles are sorted (corners, then the list): the queries' rounding then does not depend on how the
-  // input lists its faces and their corners.
+  // The triangles are sorted (corners, then the list, then stably by the Morton code of their centroids): the queries'
+  // rounding then does not depend on how the input lists its faces and their corners, and the triangles near each
+  // other lie near each other in memory, which the rows of Near_input_triangles read.
   explicit Input_surface(std::vector<std::array<Coord3, 3> > triangles)
   {
     for(auto& t : triangles)
       std::sort(t.begin(), t.end());
     std::sort(triangles.begin(), triangles.end());
+    sort_by_morton_code(triangles);
     reserve_in_huge_pages(m_triangles, triangles.size());
     reserve_in_huge_pages(m_vertices, 3 * triangles.size());
     for(const auto& t : triangles)
@@ -140,10 +164,88 @@ public:
     m_tree.accelerate_distance_queries();
   }
 
+  // Stably sorts `triangles` by the Morton code of their centroids on a 2^21 grid over their box.
+  static void sort_by_morton_code(std::vector<std::array<Coord3, 3> >& triangles)
+  {
+    if(triangles.empty())
+      return;
+    Coord3 lo = triangles[0][0], hi = lo;
+    for(const auto& t : triangles)
+      for(const Coord3& c : t)
+        for(int k = 0; k < 3; ++k)
+        {
+          lo[k] = (std::min)(lo[k], c[k]);
+          hi[k] = (std::max)(hi[k], c[k]);
+        }
+    const auto spread = [](std::uint64_t x) { // the 21 low bits of x, two zero bits after each
+      x &= 0x1fffff;
+      x = (x | x << 32) & 0x1f00000000ffffull;
+      x = (x | x << 16) & 0x1f0000ff0000ffull;
+      x = (x | x << 8) & 0x100f00f00f00f00full;
+      x = (x | x << 4) & 0x10c30c30c30c30c3ull;
+      x = (x | x << 2) & 0x1249249249249249ull;
+      return x;
+    };
+    std::vector<std::pair<std::uint64_t, std::size_t> > keyed(triangles.size());
+    for(std::size_t i = 0; i < triangles.size(); ++i)
+    {
+      std::uint64_t code = 0;
+      for(int k = 0; k < 3; ++k)
+      {
+        const double c = (triangles[i][0][k] + triangles[i][1][k] + triangles[i][2][k]) / 3;
+        const double u = hi[k] > lo[k] ? (std::min)(1., (std::max)(0., (c - lo[k]) / (hi[k] - lo[k]))) : 0.;
+        code |= spread(std::uint64_t(u * double((1 << 21) - 1))) << k;
+      }
+      keyed[i] = {code, i};
+    }
+    std::sort(keyed.begin(), keyed.end()); // the index breaks ties: the sort is stable
+    std::vector<std::array<Coord3, 3> > sorted;
+    sorted.reserve(triangles.size());
+    for(const auto& k : keyed)
+      sorted.push_back(triangles[k.second]);
+    triangles.swap(sorted);
+  }
+
   static typename Kernel::Point_3 to_point(const Coord3& c) { return typename Kernel::Point_3(c[0], c[1], c[2]); }
   bool empty() const { return m_triangles.empty(); }
   const std::vector<Coord3>& vertices() const { return m_vertices; }
   Coord3 closest_point(const Coord3& p) const { return to_coord3(m_tree.closest_point(to_point(p))); }
+  // calls out(index) for the triangles meeting `box`, in the tree's order
+  template <class Out>
+  void triangles_meeting(const Bbox_3& box, const Out& out) const
+  {
+    m_tree.all_intersected_primitives(box, boost::make_function_output_iterator([&](const auto triangle) {
+      out(std::size_t(triangle - m_triangles.cbegin()));
+    }));
+  }
+  // The closest point to p on the triangles of [first, last) (indices) when one is within `radius` of p, a later
+  // one winning a tie as in the tree's own search; false if none is. A triangle whose box lies farther than the
+  // nearest so far is passed over unprojected (by a relative 1e-9, so that rounding does not skip a tie).
+  template <class Index>
+  bool closest_point_among(const Coord3& p, const Index* first, const Index* last, const double radius,
+                           Coord3& result) const
+  {
+    const Kernel kernel;
+    const typename Kernel::Point_3 q = to_point(p);
+    typename Kernel::Point_3 nearest;
+    double bound = radius * radius * (1 + 1e-9);
+    bool found = false;
+    for(; first != last; ++first)
+    {
+      if(squared_distance_to_box_of(q, m_triangles[*first]) > bound)
+        continue;
+      const typename Kernel::Point_3 c = kernel.construct_projected_point_3_object()(m_triangles[*first], q);
+      if(found ? kernel.compare_distance_3_object()(q, c, nearest) == LARGER
+               : CGAL::to_double(kernel.compute_squared_distance_3_object()(q, c)) > bound)
+        continue;
+      nearest = c;
+      found = true;
+      bound = CGAL::to_double(kernel.compute_squared_distance_3_object()(q, c)) * (1 + 1e-9);
+    }
+    if(found)
+      result = to_coord3(nearest);
+    return found;
+  }
   // `hint`: a point of the input near `p`, which speeds the search up
   Coord3 closest_point(const Coord3& p, const Coord3& hint) const
   {
@@ -153,6 +255,118 @@ public:
   double distance(const Coord3& p, const Coord3& hint) const
   {
     return std::sqrt(CGAL::to_double(m_tree.squared_distance(to_point(p), to_point(hint))));
+  }
+};
+
+// The input triangles near the boundary vertices. The smoothing asks five or six closest-point questions a vertex,
+// each a descent of CGAL's tree from its root (about 2 microseconds, however near the answer); a short list of the
+// triangles around the vertex answers most of them. The vertices are grouped by the cube of a grid of side 2 `reach`
+// that holds their first position; a group's row holds the triangles meeting its cube widened by `reach` (its box).
+// A question at p with a point h of the input is answered from the row when the ball around p through h lies in
+// the box: every triangle as near to p as h meets the ball, so it is in the row, and the nearest of the row is the
+// nearest of all. Otherwise the tree answers, with h as its hint. One tree query per group, not per vertex, builds
+// the rows (bunny00 at depth 7: 0.40 s for a row per vertex).
+template <class Kernel>
+class Near_input_triangles
+{
+  const Input_surface<Kernel>& m_input;
+  std::vector<std::size_t> m_group; // of each vertex, by position
+  std::vector<Bbox_3> m_boxes;      // of each group
+  Adjacency m_rows;                 // of each group
+
+  // whether the ball around p of radius r lies in the box of vertex i's group, with a margin for the rounding of r
+  // and p
+  bool ball_in_box(const std::size_t i, const Coord3& p, const double r) const
+  {
+    const Bbox_3& box = m_boxes[m_group[i]];
+    const double margin = 4 * std::numeric_limits<double>::epsilon() *
+                          (std::max)({std::abs(box.xmin()), std::abs(box.xmax()), std::abs(box.ymin()),
+                                      std::abs(box.ymax()), std::abs(box.zmin()), std::abs(box.zmax())});
+    const double reach = r * (1 + 1e-9) + margin;
+    for(int k = 0; k < 3; ++k)
+      if(!(p[k] - reach >= box.min(k) && p[k] + reach <= box.max(k)))
+        return false;
+    return true;
+  }
+  // the input's closest point to p from the row of vertex i's group, when the ball around p of radius r lies in the box
+  bool from_row(const std::size_t i, const Coord3& p, const double r, Coord3& result) const
+  {
+    const std::size_t g = m_group[i];
+    return ball_in_box(i, p, r) && m_input.closest_point_among(p, m_rows.begin(g), m_rows.end(g), r, result);
+  }
+
+public:
+  Near_input_triangles(const Input_surface<Kernel>& input, const std::vector<Coord3>& centres, const double reach)
+    : m_input(input), m_group(centres.size())
+  {
+    if(centres.empty() || !(reach > 0))
+      return;
+    const double side = 2 * reach;
+    Coord3 origin = centres[0];
+    for(const Coord3& c : centres)
+      for(int k = 0; k < 3; ++k)
+        origin[k] = (std::min)(origin[k], c[k]);
+    const auto cube = [&](const Coord3& c) {
+      std::array<std::int64_t, 3> key;
+      for(int k = 0; k < 3; ++k)
+        key[k] = std::int64_t(std::floor((c[k] - origin[k]) / side));
+      return key;
+    };
+    std::vector<std::pair<std::array<std::int64_t, 3>, std::size_t> > keyed(centres.size());
+    for(std::size_t i = 0; i < centres.size(); ++i)
+      keyed[i] = {cube(centres[i]), i};
+    std::sort(keyed.begin(), keyed.end());
+    for(std::size_t k = 0; k < keyed.size(); ++k)
+    {
+      if(k == 0 || keyed[k].first != keyed[k - 1].first)
+      {
+        const std::array<std::int64_t, 3>& key = keyed[k].first;
+        std::array<double, 3> lo, hi;
+        for(int d = 0; d < 3; ++d)
+        {
+          lo[std::size_t(d)] = origin[d] + double(key[std::size_t(d)]) * side - reach;
+          hi[std::size_t(d)] = origin[d] + double(key[std::size_t(d)] + 1) * side + reach;
+        }
+        m_boxes.emplace_back(lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]);
+      }
+      m_group[keyed[k].second] = m_boxes.size() - 1;
+    }
+    std::vector<std::size_t> counts(m_boxes.size());
+    m_rows.items = parallel_gather<Adjacency::Item>(
+      m_boxes.size(), [&](std::size_t first, std::size_t last, std::vector<Adjacency::Item>& out) {
+        for(std::size_t g = first; g < last; ++g)
+        {
+          const std::size_t before = out.size();
+          input.triangles_meeting(m_boxes[g], [&out](const std::size_t t) { out.push_back(Adjacency::checked(t)); });
+          counts[g] = out.size() - before;
+        }
+      });
+    m_rows.offsets.assign(m_boxes.size() + 1, 0);
+    std::partial_sum(counts.begin(), counts.end(), m_rows.offsets.begin() + 1);
+  }
+
+  const Input_surface<Kernel>& input() const { return m_input; }
+  // the input's closest point to p, for vertex i
+  Coord3 closest_point(const std::size_t i, const Coord3& p) const
+  {
+    Coord3 c;
+    const std::size_t g = m_boxes.empty() ? 0 : m_group[i];
+    if(m_boxes.empty() ||
+       !m_input.closest_point_among(p, m_rows.begin(g), m_rows.end(g), std::numeric_limits<double>::infinity(), c))
+      return m_input.closest_point(p);
+    return ball_in_box(i, p, norm3(sub3(p, c))) ? c : m_input.closest_point(p, c);
+  }
+  // the input's closest point to p, for vertex i; `hint`: a point of the input
+  Coord3 closest_point(const std::size_t i, const Coord3& p, const Coord3& hint) const
+  {
+    Coord3 c;
+    return from_row(i, p, norm3(sub3(p, hint)), c) ? c : m_input.closest_point(p, hint);
+  }
+  // the distance from p to the input, for vertex i; `hint`: a point of the input
+  double distance(const std::size_t i, const Coord3& p, const Coord3& hint) const
+  {
+    Coord3 c;
+    return from_row(i, p, norm3(sub3(p, hint)), c) ? norm3(sub3(p, c)) : m_input.distance(p, hint);
   }
 };
 
@@ -264,7 +478,7 @@ class Boundary_corner_tree
       if(now.is_degenerate(f))
         return;
       const typename Kernel::Triangle_3 t = now.triangle(f);
-      if(box_squared_distance(t) > d2 * (1 + 1e-9))
+      if(squared_distance_to_box_of(q, t) > d2 * (1 + 1e-9))
         return;
       const double d = CGAL::to_double(CGAL::squared_distance(q, t));
       if(d < d2 || (d == d2 && f < triangle))
@@ -272,18 +486,6 @@ class Boundary_corner_tree
         triangle = f;
         d2 = d;
       }
-    }
-    double box_squared_distance(const typename Kernel::Triangle_3& t) const
-    {
-      double result = 0;
-      for(int i = 0; i < 3; ++i)
-      {
-        const double x = CGAL::to_double(q[i]);
-        const double a = CGAL::to_double(t[0][i]), b = CGAL::to_double(t[1][i]), c = CGAL::to_double(t[2][i]);
-        const double gap = (std::max)({(std::min)({a, b, c}) - x, x - (std::max)({a, b, c}), 0.});
-        result += gap * gap;
-      }
-      return result;
     }
   };
 
@@ -388,6 +590,8 @@ class Boundary_smoother
   // built by the first pulls() and kept for the later calls: the corners move little, and rebuilding the tree would
   // cost those calls more than their few queries
   std::unique_ptr<Boundary_corner_tree<Point> > m_pull_tree;
+  // built at the first iteration, around the vertices' positions then
+  std::unique_ptr<Near_input_triangles<Kernel> > m_near;
 
   // The triangles oriented out of the input's interior, each starting at its smallest vertex, in the order of their
   // sorted vertex triples: the same list whichever side the domain is on (inside, outside and both give the same
@@ -699,8 +903,9 @@ class Boundary_smoother
   // `near_x`, `on_input`: the input's closest point to x, and another point of the input. The distance to
   // either bounds the distance to the input from above, which spares most closest-point queries.
   // `tightest`: the position in v's star of its smallest angle at x.
-  bool try_step(const std::size_t v, const Coord3& x, const Coord3& near_x, const Coord3& on_input, const double before,
-                const std::size_t tightest, const Coord3& step, const Input_surface<Kernel>& input, const double slack)
+  bool try_step(const std::size_t v, const std::size_t i, const Coord3& x, const Coord3& near_x, const Coord3& on_input,
+                const double before, const std::size_t tightest, const Coord3& step,
+                const Near_input_triangles<Kernel>& near, const double slack)
   {
     const double max_distance = (std::max)(norm3(sub3(x, near_x)), slack);
     // A star clear of the floor may lose a tie's worth, which then cannot reach the floor; one at the floor must
@@ -709,7 +914,7 @@ class Boundary_smoother
       (std::max)(before > m_floor + angle_tie_deg ? before - angle_tie_deg : before + angle_tie_deg, m_bound_deg);
     const auto near_enough = [&](const Coord3& y) {
       return (std::min)(norm3(sub3(y, near_x)), norm3(sub3(y, on_input))) <= max_distance ||
-             input.distance(y, near_x) <= max_distance;
+             near.distance(i, y, near_x) <= max_distance;
     };
     std::size_t first = tightest; // then the one that rejected the last trial
     for(const double s : {1., 0.5, 0.25, 0.125})
@@ -728,8 +933,9 @@ class Boundary_smoother
   // around v, its part along the gradient of that angle is removed: the rest still gets closer to the
   // target (it is the step's projection onto the half-space of directions that do not lower the angle).
   // `near_v`, `on_input`: the input's closest point to v's position, and another point of the input.
-  bool move(const std::size_t v, const Coord3& near_v, const Coord3& on_input, const Coord3& target,
-            const Input_surface<Kernel>& input, const double slack)
+  // `i`: v's position in m_vertices.
+  bool move(const std::size_t v, const std::size_t i, const Coord3& near_v, const Coord3& on_input,
+            const Coord3& target, const Near_input_triangles<Kernel>& near, const double slack)
   {
     const Coord3 x = position(v);
     const Coord3 step = sub3(target, x);
@@ -737,12 +943,12 @@ class Boundary_smoother
       return false;
     std::size_t tightest = 0;
     const double before = star_min_angle(v, x, -1, 0, &tightest);
-    if(try_step(v, x, near_v, on_input, before, tightest, step, input, slack))
+    if(try_step(v, i, x, near_v, on_input, before, tightest, step, near, slack))
       return true;
     const Coord3 g = star_min_angle_gradient(v, x, before);
     const double gg = dot3(g, g), gs = dot3(g, step);
     return gg > 0 && gs < -level_step_cos * std::sqrt(gg * dot3(step, step)) &&
-           try_step(v, x, near_v, on_input, before, tightest, sub3(step, scale3(gs / gg, g)), input, slack);
+           try_step(v, i, x, near_v, on_input, before, tightest, sub3(step, scale3(gs / gg, g)), near, slack);
   }
 
   // the mean length of the boundary edges (each counted once per triangle side)
@@ -859,14 +1065,23 @@ public:
 
   const std::vector<std::size_t>& boundary_vertices() const { return m_vertices; }
 
-  // One iteration; returns the number of vertices moved.
+  // One iteration; returns the number of vertices moved. `input`: the same at every iteration.
   std::size_t iterate(const Input_surface<Kernel>& input)
   {
     const std::vector<Coord3> normals = filtered_normals(area_normals());
     // A vertex moves once an iteration, so these closest points still hold when its turn comes.
     const bool first_iteration = m_nearest.empty();
     if(first_iteration)
+    {
       m_nearest.resize(m_vertices.size());
+      std::vector<Coord3> first_positions(m_vertices.size());
+      for(std::size_t i = 0; i < m_vertices.size(); ++i)
+        first_positions[i] = position(m_vertices[i]);
+      m_near = std::make_unique<Near_input_triangles<Kernel> >(input, first_positions,
+                                                              near_input_reach * m_mean_edge_length);
+    }
+    CGAL_precondition(&m_near->input() == &input);
+    const Near_input_triangles<Kernel>& near = *m_near;
     std::vector<Coord3>& nearest = m_nearest;
     std::vector<double> distance(m_vertices.size());
     parallel_for_blocks(m_vertices.size(), [&](std::size_t first, std::size_t last) {
@@ -874,9 +1089,9 @@ public:
       {
         const std::size_t v = m_vertices[i];
         if(first_iteration)
-          nearest[i] = input.closest_point(position(v));
+          nearest[i] = near.closest_point(i, position(v));
         else if(m_moved[i] == MOVED) // one that stayed keeps its closest point, one moved onto its target has that
-          nearest[i] = input.closest_point(position(v), nearest[i]);
+          nearest[i] = near.closest_point(i, position(v), nearest[i]);
         distance[i] = norm3(sub3(position(v), nearest[i]));
       }
     }, 256);
@@ -892,8 +1107,8 @@ public:
           const Coord3 x = position(v);
           const Coord3* p = pull_of(pull, v);
           // a pull's target is off the input: near_v stands in for the other input point
-          const Coord3 target = p ? add3(x, *p) : input.closest_point(normal_fit(v, normals), nearest[i]);
-          if(!move(v, nearest[i], p ? nearest[i] : target, target, input, p ? pull_slack * norm3(*p) : slack))
+          const Coord3 target = p ? add3(x, *p) : near.closest_point(i, normal_fit(v, normals), nearest[i]);
+          if(!move(v, i, nearest[i], p ? nearest[i] : target, target, near, p ? pull_slack * norm3(*p) : slack))
             continue;
           // the whole step lands within rounding of the target (try_step's first trial)
           const bool onto_target = !p && position(v) == add3(x, sub3(target, x));
