@@ -275,9 +275,11 @@ class Near_input_triangles
   Adjacency m_rows;                 // of each group
 
   // whether the ball around p of radius r lies in the box of vertex i's group, with a margin for the rounding of r
-  // and p
+  // and p (never when there are no groups: no vertices, or no positive reach)
   bool ball_in_box(const std::size_t i, const Coord3& p, const double r) const
   {
+    if(m_boxes.empty())
+      return false;
     const Bbox_3& box = m_boxes[m_group[i]];
     const double margin = 4 * std::numeric_limits<double>::epsilon() *
                           (std::max)({std::abs(box.xmin()), std::abs(box.xmax()), std::abs(box.ymin()),
@@ -350,9 +352,8 @@ public:
   Coord3 closest_point(const std::size_t i, const Coord3& p) const
   {
     Coord3 c;
-    const std::size_t g = m_boxes.empty() ? 0 : m_group[i];
-    if(m_boxes.empty() ||
-       !m_input.closest_point_among(p, m_rows.begin(g), m_rows.end(g), std::numeric_limits<double>::infinity(), c))
+    if(m_boxes.empty() || !m_input.closest_point_among(p, m_rows.begin(m_group[i]), m_rows.end(m_group[i]),
+                                                       std::numeric_limits<double>::infinity(), c))
       return m_input.closest_point(p);
     return ball_in_box(i, p, norm3(sub3(p, c))) ? c : m_input.closest_point(p, c);
   }
