@@ -101,8 +101,11 @@ constexpr double pull_tie = 1e-5;
 // by up to 4e-7 degrees. A tie is 250 times that. doc/BCC_mesh_3/decisions.md, "Ties in the smoothing".
 constexpr double angle_tie_deg = 1e-4;
 // Half the side, in mean boundary edge lengths, of the box around a boundary vertex whose input triangles answer its
-// closest-point questions (Near_input_triangles): the smoothing's steps and targets stay within about an edge.
-constexpr double near_input_reach = 1.;
+// closest-point questions (Near_input_triangles). A question's ball, through the vertex's last closest point, is
+// rarely wider than a quarter of an edge (0.5% of bunny00's go to the tree at this reach), and a row's scan costs
+// its length: four times this reach gave rows eight times as long for a smoothing 25% slower at depth 6
+// (doc/BCC_mesh_3/smoothing.md, "The input's rows").
+constexpr double near_input_reach = 0.25;
 // A coordinate of the gradient of a star's smallest angle below this many degrees per mean boundary edge length
 // counts as 0: about 1% of the rates of a star's angles, which are tens of degrees per edge length.
 constexpr double gradient_tie_deg = 0.5;
