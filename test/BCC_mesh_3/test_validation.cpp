@@ -23,9 +23,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <iterator>
 #include <map>
+#include <numeric>
 #include <random>
 #include <set>
 #include <string>
@@ -514,6 +516,79 @@ TEST(InvalidSoup, FlatTetrahedron)
   soup.tetrahedra.push_back({0, 1, 2, CGAL::BCC_mesh_3::Soup_index(soup.points.size() - 1)});
   soup.subdomain_indices.push_back(0);
   expect_invalid(soup, "is flat");
+}
+
+// Face_matching's pairs and first tetrahedra against a map from sorted vertex triples to faces: on a grid with its
+// point indices shuffled (the faces filed under a vertex come in any order) and on a fan of 48 tetrahedra around
+// one vertex (144 faces filed under it, more than the pairing's smallest hash table holds).
+void expect_matching_as_by_triples(const Soup& soup)
+{
+  namespace I = CGAL::BCC_mesh_3::internal;
+  I::Face_matching matching;
+  std::size_t bad_tet;
+  ASSERT_EQ(matching.run(soup.points.size(), soup.tetrahedra, bad_tet), I::Face_matching_error::NONE);
+  std::map<std::array<std::size_t, 3>, std::vector<I::Face_id> > by_triple;
+  std::vector<std::uint32_t> first(soup.points.size(), I::Face_matching::no_tetrahedron);
+  for(std::size_t t = 0; t < soup.tetrahedra.size(); ++t)
+    for(int k = 0; k < 4; ++k)
+    {
+      const Soup::Tetrahedron& T = soup.tetrahedra[t];
+      first[T[std::size_t(k)]] = (std::min)(first[T[std::size_t(k)]], std::uint32_t(t));
+      std::array<std::size_t, 3> key = {T[std::size_t(I::outward_face_vertices[k][0])],
+                                        T[std::size_t(I::outward_face_vertices[k][1])],
+                                        T[std::size_t(I::outward_face_vertices[k][2])]};
+      std::sort(key.begin(), key.end());
+      by_triple[key].push_back(I::Face_id(4 * t + std::size_t(k)));
+    }
+  std::size_t pairs = 0;
+  for(const auto& entry : by_triple)
+  {
+    const std::vector<I::Face_id>& f = entry.second;
+    ASSERT_LE(f.size(), 2u);
+    if(f.size() == 1)
+      EXPECT_EQ(matching.opposite[f[0]], I::no_face);
+    else
+    {
+      EXPECT_EQ(matching.opposite[f[0]], f[1]);
+      EXPECT_EQ(matching.opposite[f[1]], f[0]);
+      ++pairs;
+    }
+  }
+  EXPECT_GT(pairs, 0u);
+  EXPECT_EQ(matching.first_tetrahedron, first);
+}
+
+TEST(FaceMatching, PairsTrianglesAsAMapOfTriplesDoes)
+{
+  const Soup grid = kuhn_grid(4, [](double, double, double) { return 1; });
+  std::vector<CGAL::BCC_mesh_3::Soup_index> place(grid.points.size());
+  std::iota(place.begin(), place.end(), 0);
+  std::shuffle(place.begin(), place.end(), std::mt19937(7));
+  Soup shuffled = grid;
+  for(std::size_t v = 0; v < grid.points.size(); ++v)
+    shuffled.points[place[v]] = grid.points[v];
+  for(Soup::Tetrahedron& T : shuffled.tetrahedra)
+    for(auto& v : T)
+      v = place[v];
+  expect_matching_as_by_triples(shuffled);
+
+  Soup fan;
+  const int ring = 24;
+  fan.points.emplace_back(0, 0, 0);
+  fan.points.emplace_back(0, 0, 1);
+  fan.points.emplace_back(0, 0, -1);
+  for(int i = 0; i < ring; ++i)
+    fan.points.emplace_back(std::cos(2 * CGAL_PI * i / ring), std::sin(2 * CGAL_PI * i / ring), 0);
+  for(int i = 0; i < ring; ++i)
+    for(const CGAL::BCC_mesh_3::Soup_index apex : {1u, 2u})
+    {
+      Soup::Tetrahedron T = {0, apex, CGAL::BCC_mesh_3::Soup_index(3 + i), CGAL::BCC_mesh_3::Soup_index(3 + (i + 1) % ring)};
+      if(CGAL::orientation(fan.points[T[0]], fan.points[T[1]], fan.points[T[2]], fan.points[T[3]]) != CGAL::POSITIVE)
+        std::swap(T[2], T[3]);
+      fan.tetrahedra.push_back(T);
+      fan.subdomain_indices.push_back(1);
+    }
+  expect_matching_as_by_triples(fan);
 }
 
 TEST(InvalidSoup, DuplicatedTetrahedron)

@@ -15,9 +15,11 @@
 // (0.75 s when the process reuses memory it has freed). Of those 1.6 s, ~0.75 s is the first touch of
 // the ~300 MB of cells (296 bytes each; that machine pays ~2.6 s per GB of fresh pages) and ~0.55 s is
 // tds().is_valid(); matching the faces takes ~0.2 s.
-// Faces are matched per vertex rather than through a global hash: every face is filed under its
-// smallest vertex, and the few faces filed under one vertex are sorted and paired, which keeps the
-// work local (the tetrahedra around a vertex are close in memory in lattice order).
+// Faces are matched per vertex rather than through one hash map of all faces: every face is filed under its
+// smallest vertex, in one pass over the tetrahedra in order, with what its pairing needs, and the few faces
+// filed under one vertex are then paired through a small hash table. Sorting the faces of each vertex, gathered
+// from the tetrahedra around it (read in vertex order, a cache miss at almost every one), took 0.69 s of 1.34 s on
+// bunny00's 2.26M tetrahedra at depth 7, one thread; filing and pairing take 0.25 s.
 // Compact_container::reserve() is not used: in 5.5.1 it leaves the time stamps of the reserved slots
 // uninitialised, and the time-stamp assertions inside is_valid() then fail.
 
@@ -33,6 +35,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <numeric>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -56,7 +59,7 @@ constexpr Face_id no_face = (std::numeric_limits<Face_id>::max)();
 enum class Face_matching_error
 {
   NONE,
-  TOO_LARGE,              // more than 2^30 - 1 tetrahedra or 2^32 - 1 points
+  TOO_LARGE,              // more than 2^30 - 1 tetrahedra or 2^31 - 1 points
   INDEX_OUT_OF_RANGE,     // a vertex index >= points.size()
   DEGENERATE_TETRAHEDRON, // a repeated vertex index in one tetrahedron
   DUPLICATE_TETRAHEDRON,  // two tetrahedra on the same four vertices
@@ -65,16 +68,16 @@ enum class Face_matching_error
 };
 
 // For every face 4t+k, `opposite[4t+k]` is the id of the same triangle in the other tetrahedron that
-// has it, or `no_face` if only one tetrahedron has it. `used[v]` tells whether point v is a vertex of
-// some tetrahedron. On error, `bad_tet` gets a tetrahedron involved in the problem.
+// has it, or `no_face` if only one tetrahedron has it. `first_tetrahedron[v]` is the first tetrahedron with vertex v,
+// `no_tetrahedron` if none has it. On error, `bad_tet` gets a tetrahedron involved in the problem.
 class Face_matching
 {
 public:
+  static constexpr std::uint32_t no_tetrahedron = (std::numeric_limits<std::uint32_t>::max)();
   std::vector<Face_id> opposite;
-  std::vector<std::uint32_t> incident_offsets; // CSR: tetrahedra incident to v are
-  std::vector<std::uint32_t> incident_tets;    // incident_tets[incident_offsets[v] .. incident_offsets[v+1])
+  std::vector<std::uint32_t> first_tetrahedron;
 
-  bool is_used(std::size_t v) const { return incident_offsets[v + 1] > incident_offsets[v]; }
+  bool is_used(std::size_t v) const { return first_tetrahedron[v] != no_tetrahedron; }
 
   Face_matching_error run(const std::size_t number_of_points,
                           const std::vector<std::array<Soup_index, 4> >& tets,
@@ -82,13 +85,67 @@ public:
   {
     bad_tet = 0;
     const std::size_t m = tets.size();
-    if(m >= (std::size_t(1) << 30) || number_of_points >= std::size_t(no_face))
+    if(m >= (std::size_t(1) << 30) || number_of_points >= (std::size_t(1) << 31))
       return Face_matching_error::TOO_LARGE;
+    const Face_matching_error e = check_tetrahedra_and_count_faces(number_of_points, tets, bad_tet);
+    if(e != Face_matching_error::NONE)
+      return e;
+    file_faces(tets);
 
-    // vertex -> incident tetrahedra, checking the index tuples on the way
-    reserve_in_huge_pages(incident_offsets, number_of_points + 1);
-    incident_offsets.assign(number_of_points + 1, 0);
-    for(std::size_t t = 0; t < m; ++t)
+    // The vertices go in chunks, in parallel; a chunk stops at its first error, and the first chunk's is reported, as
+    // a loop in vertex order would.
+    reserve_in_huge_pages(opposite, 4 * m);
+    opposite.assign(4 * m, no_face);
+    const std::size_t chunks = (number_of_points + parallel_grain - 1) / parallel_grain;
+    std::vector<std::pair<Face_matching_error, std::size_t> > errors(chunks, {Face_matching_error::NONE, 0});
+    parallel_for_blocks(chunks, [&](std::size_t first, std::size_t last) {
+      std::vector<std::uint32_t> slots;
+      for(std::size_t c = first; c < last; ++c)
+        for(std::size_t v = c * parallel_grain;
+            v < (std::min)(number_of_points, (c + 1) * parallel_grain) && errors[c].first == Face_matching_error::NONE; ++v)
+          errors[c].first = pair_faces_filed_under(v, slots, errors[c].second);
+    }, 1);
+    m_filed = std::vector<Entry>();
+    m_filed_offsets = std::vector<std::uint32_t>();
+    for(const auto& err : errors)
+      if(err.first != Face_matching_error::NONE)
+      {
+        bad_tet = err.second;
+        return err.first;
+      }
+    return Face_matching_error::NONE;
+  }
+
+private:
+  // A face filed under its smallest vertex v: what pairing it takes, so that no tetrahedron is read again (in the
+  // order of the vertices, those reads missed the cache at almost every tetrahedron).
+  struct Entry
+  {
+    std::uint32_t a, b;         // the two other vertices, a < b
+    Face_id f;
+    std::uint32_t opposite_and_parity; // the vertex opposite the face, and face_parity(f, v) in the top bit
+    bool operator<(const Entry& o) const { return a < o.a || (a == o.a && (b < o.b || (b == o.b && f < o.f))); }
+    std::uint32_t opposite_vertex() const { return opposite_and_parity & 0x7fffffffu; }
+    bool parity() const { return (opposite_and_parity >> 31) != 0; }
+  };
+  std::vector<std::uint32_t> m_filed_offsets; // CSR: the faces filed under v are
+  std::vector<Entry> m_filed;                 // m_filed[m_filed_offsets[v] .. m_filed_offsets[v+1])
+
+  static std::size_t smallest_vertex_of_face(const std::array<Soup_index, 4>& T, const int k)
+  {
+    const int* o = outward_face_vertices[k];
+    return (std::min)({std::size_t(T[o[0]]), std::size_t(T[o[1]]), std::size_t(T[o[2]])});
+  }
+
+  // Checks the index tuples, notes each vertex's first tetrahedron and counts the faces filed under each vertex.
+  Face_matching_error check_tetrahedra_and_count_faces(const std::size_t number_of_points,
+                                                       const std::vector<std::array<Soup_index, 4> >& tets,
+                                                       std::size_t& bad_tet)
+  {
+    first_tetrahedron.assign(number_of_points, no_tetrahedron);
+    reserve_in_huge_pages(m_filed_offsets, number_of_points + 1);
+    m_filed_offsets.assign(number_of_points + 1, 0);
+    for(std::size_t t = 0; t < tets.size(); ++t)
     {
       const std::array<Soup_index, 4>& T = tets[t];
       for(int j = 0; j < 4; ++j)
@@ -104,107 +161,107 @@ public:
             bad_tet = t;
             return Face_matching_error::DEGENERATE_TETRAHEDRON;
           }
-        ++incident_offsets[T[j] + 1];
+        if(first_tetrahedron[T[j]] == no_tetrahedron)
+          first_tetrahedron[T[j]] = std::uint32_t(t);
       }
+      for(int k = 0; k < 4; ++k)
+        ++m_filed_offsets[smallest_vertex_of_face(T, k) + 1];
     }
-    for(std::size_t v = 0; v < number_of_points; ++v)
-      incident_offsets[v + 1] += incident_offsets[v];
-    reserve_in_huge_pages(incident_tets, incident_offsets[number_of_points]);
-    incident_tets.resize(incident_offsets[number_of_points]);
-    {
-      std::vector<std::uint32_t> fill(incident_offsets.begin(), incident_offsets.end() - 1);
-      for(std::size_t t = 0; t < m; ++t)
-        for(int j = 0; j < 4; ++j)
-          incident_tets[fill[tets[t][j]]++] = std::uint32_t(t);
-    }
-
-    // Each face is filed under its smallest vertex. The vertices go in chunks, in parallel; a chunk
-    // stops at its first error, and the first chunk's is reported, as a loop in vertex order would.
-    reserve_in_huge_pages(opposite, 4 * m);
-    opposite.assign(4 * m, no_face);
-    const std::size_t chunks = (number_of_points + parallel_grain - 1) / parallel_grain;
-    std::vector<std::pair<Face_matching_error, std::size_t> > errors(chunks, {Face_matching_error::NONE, 0});
-    parallel_for_blocks(chunks, [&](std::size_t first, std::size_t last) {
-      std::vector<Entry> local;
-      for(std::size_t c = first; c < last; ++c)
-        for(std::size_t v = c * parallel_grain;
-            v < (std::min)(number_of_points, (c + 1) * parallel_grain) && errors[c].first == Face_matching_error::NONE; ++v)
-          errors[c].first = pair_faces_filed_under(v, tets, local, errors[c].second);
-    }, 1);
-    for(const auto& e : errors)
-      if(e.first != Face_matching_error::NONE)
-      {
-        bad_tet = e.second;
-        return e.first;
-      }
+    std::partial_sum(m_filed_offsets.begin(), m_filed_offsets.end(), m_filed_offsets.begin());
     return Face_matching_error::NONE;
   }
 
-private:
-  struct Entry
+  // Files every face under its smallest vertex, reading the tetrahedra once, in order (in one thread: counting the
+  // places atomically for parallel blocks cost one thread 0.07 s of 0.19 on bunny00's 2.26M tetrahedra at depth 7).
+  void file_faces(const std::vector<std::array<Soup_index, 4> >& tets)
   {
-    std::uint32_t a, b; // the two other vertices, a < b
-    Face_id f;
-    bool operator<(const Entry& o) const { return a < o.a || (a == o.a && (b < o.b || (b == o.b && f < o.f))); }
-  };
-
-  // Pairs the faces filed under v by sorting them (`local`: scratch space).
-  Face_matching_error pair_faces_filed_under(const std::size_t v, const std::vector<std::array<Soup_index, 4> >& tets,
-                                             std::vector<Entry>& local, std::size_t& bad_tet)
-  {
-    local.clear();
-    for(std::uint32_t q = incident_offsets[v]; q < incident_offsets[v + 1]; ++q)
-    {
-      const std::uint32_t t = incident_tets[q];
-      const std::array<Soup_index, 4>& T = tets[t];
+    reserve_in_huge_pages(m_filed, 4 * tets.size());
+    m_filed.resize(4 * tets.size());
+    std::vector<std::uint32_t> next(m_filed_offsets.begin(), m_filed_offsets.end() - 1);
+    for(std::size_t t = 0; t < tets.size(); ++t)
       for(int k = 0; k < 4; ++k)
       {
-        if(T[k] == v)
-          continue;
+        const Face_id f = Face_id(4 * t + k);
+        const std::size_t v = smallest_vertex_of_face(tets[t], k);
         std::size_t o[2];
         int n = 0;
         for(int j = 0; j < 4; ++j)
-          if(j != k && T[j] != v)
-            o[n++] = T[j];
-        if(o[0] < v || o[1] < v)
-          continue;
+          if(j != k && tets[t][j] != v)
+            o[n++] = tets[t][j];
         if(o[1] < o[0])
           std::swap(o[0], o[1]);
-        local.push_back(Entry{std::uint32_t(o[0]), std::uint32_t(o[1]), Face_id(4 * t + k)});
+        m_filed[next[v]++] = Entry{std::uint32_t(o[0]), std::uint32_t(o[1]), f,
+                                   std::uint32_t(opposite_vertex(tets, f)) |
+                                     (std::uint32_t(face_parity(tets, f, v)) << 31)};
       }
+  }
+
+  // Pairs the faces filed under v through a small hash table of their other two vertices (`slots`: scratch space),
+  // in a few nanoseconds a face where sorting them took a microsecond a vertex. A face that finds its triangle
+  // already paired, or that fails a check, hands the vertex over to the sorted pairing, which reports the problem
+  // as it always did.
+  Face_matching_error pair_faces_filed_under(const std::size_t v, std::vector<std::uint32_t>& slots,
+                                             std::size_t& bad_tet)
+  {
+    const Entry* const begin = m_filed.data() + m_filed_offsets[v];
+    const std::size_t size = m_filed_offsets[v + 1] - m_filed_offsets[v];
+    std::size_t mask = 15;
+    while(mask < 2 * size)
+      mask = 2 * mask + 1;
+    slots.assign(mask + 1, 0); // 0: empty, else the face's index in the bucket plus 1
+    for(std::size_t i = 0; i < size; ++i)
+    {
+      const Entry& e = begin[i];
+      std::size_t h = (std::size_t(e.a) * 0x9E3779B1u ^ std::size_t(e.b) * 0x85EBCA77u) & mask;
+      while(slots[h] != 0 && (begin[slots[h] - 1].a != e.a || begin[slots[h] - 1].b != e.b))
+        h = (h + 1) & mask;
+      if(slots[h] == 0)
+      {
+        slots[h] = std::uint32_t(i + 1);
+        continue;
+      }
+      const Entry& d = begin[slots[h] - 1];
+      if(opposite[d.f] != no_face || d.opposite_vertex() == e.opposite_vertex() || d.parity() == e.parity())
+        return pair_sorted_faces_filed_under(v, bad_tet);
+      opposite[d.f] = e.f;
+      opposite[e.f] = d.f;
     }
-    std::sort(local.begin(), local.end());
-    for(std::size_t i = 0; i < local.size();)
+    return Face_matching_error::NONE;
+  }
+
+  // Pairs the faces filed under v by sorting them; the problems it reports, in the order of the sorted faces, are
+  // the ones pair_faces_filed_under() reports.
+  Face_matching_error pair_sorted_faces_filed_under(const std::size_t v, std::size_t& bad_tet)
+  {
+    Entry* const begin = m_filed.data() + m_filed_offsets[v];
+    const std::size_t size = m_filed_offsets[v + 1] - m_filed_offsets[v];
+    std::sort(begin, begin + size);
+    for(std::size_t i = 0; i < size;)
     {
       std::size_t j = i + 1;
-      while(j < local.size() && local[j].a == local[i].a && local[j].b == local[i].b)
+      while(j < size && begin[j].a == begin[i].a && begin[j].b == begin[i].b)
         ++j;
       // same vertex set <=> a common face and the same opposite vertex
       for(std::size_t x = i; x < j; ++x)
         for(std::size_t y = x + 1; y < j; ++y)
-          if(opposite_vertex(tets, local[x].f) == opposite_vertex(tets, local[y].f))
+          if(begin[x].opposite_vertex() == begin[y].opposite_vertex())
           {
-            bad_tet = local[y].f / 4;
+            bad_tet = begin[y].f / 4;
             return Face_matching_error::DUPLICATE_TETRAHEDRON;
           }
       if(j - i > 2)
       {
-        bad_tet = local[i].f / 4;
+        bad_tet = begin[i].f / 4;
         return Face_matching_error::NON_MANIFOLD_FACE;
       }
-      if(j - i == 2)
+      if(j - i == 2 && begin[i].parity() == begin[i + 1].parity())
       {
-        const Face_id f = local[i].f, g = local[i + 1].f;
-        if(face_parity(tets, f, v) == face_parity(tets, g, v))
-        {
-          bad_tet = g / 4;
-          return Face_matching_error::SAME_SIDE_FACE;
-        }
-        opposite[f] = g;
-        opposite[g] = f;
+        bad_tet = begin[i + 1].f / 4;
+        return Face_matching_error::SAME_SIDE_FACE;
       }
       i = j;
     }
+    // unreachable for a vertex the hash table handed over: some face of it fails
     return Face_matching_error::NONE;
   }
 
@@ -378,7 +435,7 @@ bool build_c3t3(const Tetrahedron_soup<Point_3>& soup, C3T3& c3t3, bool check_td
   parallel_for_blocks(n, [&](std::size_t first, std::size_t last) {
     for(std::size_t v = first; v < last; ++v)
       if(matching.is_used(v))
-        vh[v]->set_cell(cells[matching.incident_tets[matching.incident_offsets[v]]]);
+        vh[v]->set_cell(cells[matching.first_tetrahedron[v]]);
   });
   // every face slot is written once, by the face with the smaller id
   parallel_for_blocks(4 * m, [&](std::size_t first, std::size_t last) {
@@ -439,23 +496,22 @@ bool build_c3t3(const Tetrahedron_soup<Point_3>& soup, C3T3& c3t3, bool check_td
   if(check_tds && !tds_is_valid(tds))
     return fail();
 
-  // The complex, through the element setters (the counts come from the rescan): the cells and the vertices'
-  // defaults (dimension 3, the label of their first tetrahedron) in parallel blocks, then the facets between
-  // different labels, gathered in parallel and set in id order, on both sides, with their vertices (dimension 2
+  // The complex: the cells, through add_to_complex(), which counts them (the complex's rescan, which counts them
+  // and the facets over the whole triangulation, took 0.2 s of 0.95 on bunny00's 2.26M tetrahedra at depth 7, one
+  // thread); the vertices' defaults (dimension 3, the label of their first tetrahedron) in parallel blocks; then the
+  // facets between different labels, gathered in parallel and added in id order, with their vertices (dimension 2
   // and the patch of the last such facet).
   const std::vector<int>& label = soup.subdomain_indices;
   const auto other_label = [&](Face_id f) { return opposite[f] == no_face ? 0 : label[opposite[f] / 4]; };
-  parallel_for_blocks(m, [&](std::size_t first, std::size_t last) {
-    for(std::size_t t = first; t < last; ++t)
-      if(label[t] != 0)
-        c3t3.set_subdomain_index(cells[t], Subdomain_index(label[t]));
-  });
+  for(std::size_t t = 0; t < m; ++t)
+    if(label[t] != 0)
+      c3t3.add_to_complex(cells[t], Subdomain_index(label[t]));
   parallel_for_blocks(n, [&](std::size_t first, std::size_t last) {
     for(std::size_t v = first; v < last; ++v)
       if(matching.is_used(v))
       {
         c3t3.set_dimension(vh[v], 3);
-        c3t3.set_index(vh[v], Index(Subdomain_index(label[matching.incident_tets[matching.incident_offsets[v]]])));
+        c3t3.set_index(vh[v], Index(Subdomain_index(label[matching.first_tetrahedron[v]])));
       }
   });
   const std::vector<Face_id> complex_facets =
@@ -471,9 +527,7 @@ bool build_c3t3(const Tetrahedron_soup<Point_3>& soup, C3T3& c3t3, bool check_td
       return fail();
     const Cell_handle c = cells[f / 4];
     const int k = int(f % 4);
-    const typename Tr::Facet mirror = tr.mirror_facet(typename Tr::Facet(c, k));
-    c3t3.set_surface_patch_index(c, k, patch);
-    c3t3.set_surface_patch_index(mirror.first, mirror.second, patch);
+    c3t3.add_to_complex(c, k, patch);
     for(int j = 0; j < 4; ++j)
       if(j != k)
       {
@@ -481,7 +535,6 @@ bool build_c3t3(const Tetrahedron_soup<Point_3>& soup, C3T3& c3t3, bool check_td
         c3t3.set_index(c->vertex(j), Index(patch));
       }
   }
-  c3t3.rescan_after_load_of_triangulation();
   return true;
 }
 

@@ -88,7 +88,7 @@ inline std::string face_matching_message(const Face_matching_error e, const std:
   const std::string tet = "tetrahedron " + std::to_string(t);
   switch(e)
   {
-  case Face_matching_error::TOO_LARGE: return "too many points or tetrahedra (at most 2^30 - 1 tetrahedra)";
+  case Face_matching_error::TOO_LARGE: return "too many points or tetrahedra (at most 2^31 - 1 points and 2^30 - 1 tetrahedra)";
   case Face_matching_error::INDEX_OUT_OF_RANGE: return tet + " has a vertex index out of range";
   case Face_matching_error::DEGENERATE_TETRAHEDRON: return tet + " repeats a vertex index";
   case Face_matching_error::DUPLICATE_TETRAHEDRON: return tet + " has the same vertices as another tetrahedron";
