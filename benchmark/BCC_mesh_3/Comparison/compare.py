@@ -268,7 +268,8 @@ def write_markdown(results, info, args, path, svg_rel):
              f"commit {info['commit']}{' with uncommitted changes' if info['dirty'] else ''}; "
              f"{info['versions']} One thread everywhere; the machine is shared, so single times are noisy.\n")
     L.append("## Method\n")
-    L.append("- Every runner reads the `.off` file the same way (polygon soup, `repair_polygon_soup`, "
+    L.append("- Every runner reads the `.off` file the same way (polygon soup by the package's reader, "
+             "`CGAL/BCC_mesh_3/IO/read_polygon_soup.h`, `repair_polygon_soup`, "
              "`orient_polygon_soup` unless the soup already is a polygon mesh, `Surface_mesh`: stage `read`), meshes it, and measures the result with the same "
              "code (`comparison_common.h` over `<CGAL/BCC_mesh_3/mesh_quality.h>`): dihedral angles of the tetrahedra "
              "(180 one-degree bins), tetrahedra with a dihedral angle below 5 degrees, the two-sided approximate "

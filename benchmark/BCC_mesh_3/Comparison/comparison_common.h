@@ -10,12 +10,12 @@
 #ifndef BCC_MESH_3_BENCHMARK_COMPARISON_COMMON_H
 #define BCC_MESH_3_BENCHMARK_COMPARISON_COMMON_H
 
+#include <CGAL/BCC_mesh_3/IO/read_polygon_soup.h>
 #include <CGAL/BCC_mesh_3/Tetrahedron_soup.h>
 #include <CGAL/BCC_mesh_3/internal/polygon_soup_is_mesh.h>
 #include <CGAL/BCC_mesh_3/mesh_quality.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -120,9 +120,19 @@ struct Input
 inline bool load_input(const std::string& path, Input& in, std::string& error)
 {
   in.path = path;
-  if(!CGAL::IO::read_polygon_soup(path, in.points, in.polygons) || in.polygons.empty())
+  // the package's reader (the CLI's), for every runner: CGAL's stream-based one took bunny00 about 0.2 s longer
+  try
   {
-    error = "cannot read a polygon soup from " + path;
+    CGAL::BCC_mesh_3::IO::read_polygon_soup(path, in.points, in.polygons);
+  }
+  catch(const CGAL::BCC_mesh_3::IO::Read_error& e)
+  {
+    error = e.what();
+    return false;
+  }
+  if(in.polygons.empty())
+  {
+    error = "no polygons in " + path;
     return false;
   }
   PMP::repair_polygon_soup(in.points, in.polygons);
