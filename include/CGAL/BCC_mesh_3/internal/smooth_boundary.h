@@ -103,8 +103,8 @@ constexpr double angle_tie_deg = 1e-4;
 // Half the side, in mean boundary edge lengths, of the box around a boundary vertex whose input triangles answer its
 // closest-point questions (Near_input_triangles). A question's ball, through the vertex's last closest point, is
 // rarely wider than a quarter of an edge (0.5% of bunny00's go to the tree at this reach), and a row's scan costs
-// its length: four times this reach gave rows eight times as long for a smoothing 25% slower at depth 6
-// (doc/BCC_mesh_3/smoothing.md, "The input's rows").
+// its length: four times this reach gave rows eight times as long, and the smoothing took about 4/3 as long at
+// depth 6 (doc/BCC_mesh_3/smoothing.md, "The rows' size").
 constexpr double near_input_reach = 0.25;
 // A coordinate of the gradient of a star's smallest angle below this many degrees per mean boundary edge length
 // counts as 0: about 1% of the rates of a star's angles, which are tens of degrees per edge length.
@@ -267,8 +267,9 @@ public:
 // that holds their first position; a group's row holds the triangles meeting its cube widened by `reach` (its box).
 // A question at p with a point h of the input is answered from the row when the ball around p through h lies in
 // the box: every triangle as near to p as h meets the ball, so it is in the row, and the nearest of the row is the
-// nearest of all. Otherwise the tree answers, with h as its hint. One tree query per group, not per vertex, builds
-// the rows (bunny00 at depth 7: 0.40 s for a row per vertex).
+// nearest of all. Otherwise the tree answers, with h as its hint. One tree query per group builds the rows; at
+// near_input_reach a group holds about one vertex (bunny00 at depth 7: 105,498 groups of 111,424 vertices, 0.27 s on
+// one thread).
 template <class Kernel>
 class Near_input_triangles
 {
