@@ -264,9 +264,9 @@ TEST(Robust_input, Flipped_faces)
 }
 
 // The mesher's check that a repaired soup is a polygon mesh (polygon_soup_is_mesh.h) must answer as CGAL's
-// is_polygon_soup_a_polygon_mesh() does: on closed and open meshes, quads and polygons of more than 16 vertices,
-// and on each way a soup fails (short polygon, repeated vertex, repeated or flipped face, an edge of three faces,
-// two fans at a vertex).
+// is_polygon_soup_a_polygon_mesh() does: on closed and open meshes, quads and polygons of more than 16 vertices, a
+// vertex in 40 polygons, points of no polygon, and on each way a soup fails (short polygon, repeated vertex,
+// repeated or flipped face, an edge of three faces, two fans at a vertex).
 TEST(Robust_input, Polygon_mesh_check_agrees_with_CGAL)
 {
   const std::vector<Polygon> tetrahedron = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
@@ -296,6 +296,21 @@ TEST(Robust_input, Polygon_mesh_check_agrees_with_CGAL)
       v = (v == 0) ? 0 : v + 3;
     pinched.push_back(g);
   }
+  // a pyramid over a 40-gon: the apex's row holds 40 edges; and a tetrahedron on points 0, 2, 3 and 5 of six
+  std::vector<Polygon> pyramid(1);
+  for(std::size_t i = 0; i < 40; ++i)
+  {
+    pyramid[0].push_back(39 - i);
+    pyramid.push_back({i, (i + 1) % 40, 40});
+  }
+  std::vector<Polygon> pyramid_torn = pyramid;
+  // two fans at the apex: side faces 8 and 28 lose the edges they shared with faces 7 and 27
+  pyramid_torn[1 + 8][0] = 41;
+  pyramid_torn[1 + 28][0] = 42;
+  std::vector<Polygon> sparse = tetrahedron;
+  for(Polygon& f : sparse)
+    for(std::size_t& v : f)
+      v = std::size_t(std::array<int, 4>{0, 2, 3, 5}[v]);
   std::vector<Polygon> pinched_open = pinched;
   pinched_open.pop_back();
   pinched_open.erase(pinched_open.begin() + 4);
@@ -311,6 +326,8 @@ TEST(Robust_input, Polygon_mesh_check_agrees_with_CGAL)
     {"one triangle", {{0, 1, 2}}, true},
     {"cube of quads", cube, true},
     {"prism of 20-gons", prism, true},
+    {"pyramid over a 40-gon", pyramid, true},
+    {"tetrahedron on points 0, 2, 3, 5 of six", sparse, true},
     {"elephant", base_mesh().polygons, true},
     {"elephant, one face removed", {base_mesh().polygons.begin() + 1, base_mesh().polygons.end()}, true},
     {"a polygon of two vertices", with(tetrahedron, {{0, 1}}), false},
@@ -322,6 +339,7 @@ TEST(Robust_input, Polygon_mesh_check_agrees_with_CGAL)
     {"an edge of three faces", with({{0, 1, 2}, {1, 0, 3}}, {{0, 1, 4}}), false},
     {"two closed fans at a vertex", pinched, false},
     {"two open fans at a vertex", {{0, 1, 2}, {0, 3, 4}}, false},
+    {"pyramid over a 40-gon, two fans at the apex", pyramid_torn, false},
     {"a closed and an open fan at a vertex", pinched_open, false},
     {"elephant, every 9th face removed (a vertex between two holes)", with_faces_removed(base_mesh(), 9).polygons,
      false},

@@ -7,15 +7,14 @@
 #define CGAL_BCC_MESH_3_INTERNAL_POLYGON_SOUP_IS_MESH_H
 
 // Before the pipeline: whether a repaired polygon soup is a polygon mesh, the answer of
-// Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh() computed on sorted arrays. CGAL's function keeps the
+// Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh() computed on arrays. CGAL's function keeps the
 // directed edges in a std::set and walks each vertex's fan through std::set and std::map: 0.25 s for bunny00's
-// 75k triangles, more than the oracle stage. Here the same conditions take one sort of the directed edges and a
-// union-find over the polygon corners (doc/BCC_mesh_3/decisions.md, "Checking the input soup").
+// 75k triangles, more than the oracle stage. Here the same conditions take the directed edges filed under their
+// first vertex and a union-find over the polygon corners (doc/BCC_mesh_3/decisions.md, "Checking the input soup").
 
 #include <CGAL/BCC_mesh_3/internal/parallel.h>
 
 #include <algorithm>
-#include <array>
 #include <cstddef>
 #include <numeric>
 #include <vector>
@@ -49,30 +48,49 @@ bool has_repeated_vertex(const Polygon& polygon)
 template <class PolygonRange>
 bool is_polygon_soup_a_polygon_mesh(const PolygonRange& polygons)
 {
-  // the directed edges (from, to, corner of `from`, corner of `to`), corners numbered polygon after polygon
-  std::vector<std::array<std::size_t, 4> > edges;
-  std::size_t corners = 0;
+  std::size_t corners = 0, vertices = 0;
+  for(const auto& polygon : polygons)
+  {
+    if(polygon.size() < 3 || has_repeated_vertex(polygon))
+      return false;
+    corners += polygon.size();
+    for(const auto v : polygon)
+      vertices = (std::max)(vertices, std::size_t(v) + 1);
+  }
+  // The directed edges filed under their first vertex, each row sorted by the second: an edge's reverse is then
+  // found in the short row of its second vertex. A row for every index up to the largest, as the polygons index a
+  // range of points. Corners are numbered polygon after polygon.
+  struct Edge
+  {
+    std::size_t to, from_corner, to_corner;
+  };
+  std::vector<std::size_t> row(vertices + 1, 0);
+  for(const auto& polygon : polygons)
+    for(const auto v : polygon)
+      ++row[std::size_t(v) + 1];
+  std::partial_sum(row.begin(), row.end(), row.begin());
+  std::vector<std::size_t> next(row.begin(), row.end() - 1);
+  std::vector<Edge> edges(corners);
+  std::size_t corner = 0;
   for(const auto& polygon : polygons)
   {
     const std::size_t n = polygon.size();
-    if(n < 3 || has_repeated_vertex(polygon))
-      return false;
     for(std::size_t j = 0; j < n; ++j)
     {
       const std::size_t k = (j + 1) % n;
-      edges.push_back({std::size_t(polygon[j]), std::size_t(polygon[k]), corners + j, corners + k});
+      edges[next[std::size_t(polygon[j])]++] = {std::size_t(polygon[k]), corner + j, corner + k};
     }
-    corners += n;
+    corner += n;
   }
-  parallel_sort(edges);
-  const auto same_edge = [](const std::array<std::size_t, 4>& a, const std::array<std::size_t, 4>& b) {
-    return a[0] == b[0] && a[1] == b[1];
-  };
-  if(std::adjacent_find(edges.begin(), edges.end(), same_edge) != edges.end())
-    return false;
+  const auto by_to = [](const Edge& a, const Edge& b) { return a.to < b.to; };
+  parallel_for_blocks(vertices, [&](std::size_t first, std::size_t last) {
+    for(std::size_t v = first; v < last; ++v)
+      std::sort(edges.begin() + std::ptrdiff_t(row[v]), edges.begin() + std::ptrdiff_t(row[v + 1]), by_to);
+  });
 
   // The corners of v in the polygons of the edges v -> w and w -> v share the edge vw: joined, the corners of a
-  // regular vertex are connected. Each corner of v starts one edge, so a vertex's corners are its run of `edges`.
+  // regular vertex are connected. Each corner of v starts one edge, so a vertex's corners are its row, and the
+  // union-find of one vertex touches no other's corners.
   std::vector<std::size_t> parent(corners);
   std::iota(parent.begin(), parent.end(), std::size_t(0));
   const auto root = [&parent](std::size_t c) {
@@ -80,28 +98,29 @@ bool is_polygon_soup_a_polygon_mesh(const PolygonRange& polygons)
       c = parent[c] = parent[parent[c]];
     return c;
   };
-  for(std::size_t first = 0, last = 0; first < edges.size(); first = last)
-  {
-    const std::size_t v = edges[first][0];
+  return all_of_parallel(vertices, [&](const std::size_t v) {
+    const auto first = edges.begin() + std::ptrdiff_t(row[v]), last = edges.begin() + std::ptrdiff_t(row[v + 1]);
+    if(first == last)
+      return true; // a point of no polygon
+    if(std::adjacent_find(first, last, [](const Edge& a, const Edge& b) { return a.to == b.to; }) != last)
+      return false;
     std::size_t joins = 0; // of two different fans of v into one
-    for(last = first; last < edges.size() && edges[last][0] == v; ++last)
+    for(auto e = first; e != last; ++e)
     {
-      const std::array<std::size_t, 4> reverse = {edges[last][1], v, 0, 0};
-      const auto r = std::lower_bound(edges.begin(), edges.end(), reverse);
-      if(r == edges.end() || (*r)[0] != reverse[0] || (*r)[1] != v)
+      const auto w_first = edges.begin() + std::ptrdiff_t(row[e->to]),
+                 w_last = edges.begin() + std::ptrdiff_t(row[e->to + 1]);
+      const auto r = std::lower_bound(w_first, w_last, Edge{v, 0, 0}, by_to);
+      if(r == w_last || r->to != v)
         continue;
-      const std::size_t a = root(edges[last][2]), b = root((*r)[3]);
+      const std::size_t a = root(e->from_corner), b = root(r->to_corner);
       if(a != b)
       {
         parent[a] = b;
         ++joins;
       }
     }
-    const std::size_t fans = (last - first) - joins;
-    if(fans != 1)
-      return false;
-  }
-  return true;
+    return std::size_t(last - first) - joins == 1;
+  });
 }
 
 } // namespace internal
