@@ -581,7 +581,12 @@ class Boundary_smoother
   double m_bound_deg;
   std::vector<std::array<std::size_t, 3> > m_triangles; // boundary triangles, out of the input's interior
   std::vector<std::size_t> m_vertices;                  // boundary vertices, increasing
-  Adjacency m_vertex_triangles, m_vertex_tets, m_triangle_neighbours;
+  using Tetrahedron = typename Tetrahedron_soup<Point>::Tetrahedron;
+  Adjacency m_vertex_triangles;
+  // The tetrahedra around each boundary vertex, copies of the soup's, which the smoothing never changes: a star's
+  // tetrahedra are read one after another instead of from all over the soup.
+  Rows<Tetrahedron> m_stars;
+  Adjacency m_triangle_neighbours;
   double m_mean_edge_length;
   std::vector<std::vector<std::size_t> > m_levels; // positions in m_vertices by level of the sweep (sweep_levels)
   double m_floor;                                  // the smallest angle no star may go below (floor())
@@ -621,14 +626,14 @@ class Boundary_smoother
     return result;
   }
 
-  // the tetrahedra around each boundary vertex (a vertex with boundary triangles)
-  static Adjacency vertex_tets(const Tetrahedron_soup<Point>& soup, const Adjacency& vertex_triangles)
+  // the tetrahedra around each boundary vertex (a vertex with boundary triangles), in the soup's order
+  static Rows<Tetrahedron> stars(const Tetrahedron_soup<Point>& soup, const Adjacency& vertex_triangles)
   {
-    return Adjacency(soup.points.size(), [&](auto&& add) {
-      for(std::size_t t = 0; t < soup.tetrahedra.size(); ++t)
-        for(std::size_t v : soup.tetrahedra[t])
+    return Rows<Tetrahedron>(soup.points.size(), [&](auto&& add) {
+      for(const Tetrahedron& tet : soup.tetrahedra)
+        for(std::size_t v : tet)
           if(vertex_triangles.begin(v) != vertex_triangles.end(v))
-            add(v, t);
+            add(v, tet);
     });
   }
 
@@ -680,22 +685,22 @@ class Boundary_smoother
 
   Coord3 position(const std::size_t v) const { return to_coord3(m_soup.points[v]); }
 
-  // the corners of tetrahedron t with its vertex v at x (v: a vertex of t, or none to take t as it is)
-  std::array<Coord3, 4> corners(const std::size_t t, const std::size_t v, const Coord3& x) const
+  // the corners of tetrahedron `tet` with its vertex v at x (v: a vertex of it, or none to take it as it is)
+  std::array<Coord3, 4> corners(const Tetrahedron& tet, const std::size_t v, const Coord3& x) const
   {
     std::array<Coord3, 4> c;
     for(std::size_t i = 0; i < 4; ++i)
-      c[i] = (m_soup.tetrahedra[t][i] == v) ? x : position(m_soup.tetrahedra[t][i]);
+      c[i] = (tet[i] == v) ? x : position(tet[i]);
     return c;
   }
 
-  // min(smallest dihedral angle of tetrahedron t with its vertex v at x, upper), given cos_upper = cos(upper),
-  // and its cosine in `cos_result` when below `upper` (see min_dihedral_angle_deg_capped); -1 if t is not positively
-  // oriented. v: a vertex of t, or none to take t as it is.
-  double tet_min_angle(const std::size_t t, const std::size_t v, const Coord3& x, const double upper = 180,
+  // min(smallest dihedral angle of `tet` with its vertex v at x, upper), given cos_upper = cos(upper), and its
+  // cosine in `cos_result` when below `upper` (see min_dihedral_angle_deg_capped); -1 if it is not positively
+  // oriented. v: a vertex of `tet`, or none to take it as it is.
+  double tet_min_angle(const Tetrahedron& tet, const std::size_t v, const Coord3& x, const double upper = 180,
                        const double cos_upper = -1, double* cos_result = nullptr) const
   {
-    const std::array<Coord3, 4> c = corners(t, v, x);
+    const std::array<Coord3, 4> c = corners(tet, v, x);
     const auto point = [&c](const std::size_t i) { return Point(c[i][0], c[i][1], c[i][2]); };
     if(Orientation_3()(point(0), point(1), point(2), point(3)) != POSITIVE)
       return -1;
@@ -711,8 +716,8 @@ class Boundary_smoother
   double star_min_angle(const std::size_t v, const Coord3& x, const double enough = -1, const std::size_t first = 0,
                         std::size_t* smallest_at = nullptr) const
   {
-    const Adjacency::Item* star = m_vertex_tets.begin(v);
-    const std::size_t n = std::size_t(m_vertex_tets.end(v) - star);
+    const Tetrahedron* star = m_stars.begin(v);
+    const std::size_t n = std::size_t(m_stars.end(v) - star);
     double result = 180, cos_result = -1; // cos_result: what min_dihedral_angle_deg_capped needs to skip tetrahedra
     for(std::size_t k = 0; k < n; ++k)
     {
@@ -878,10 +883,10 @@ class Boundary_smoother
     Coord3 lowest{infinity, infinity, infinity}, highest{-infinity, -infinity, -infinity};
     const double upper = smallest + angle_tie_deg;
     const double cos_upper = std::cos(upper * (3.14159265358979323846 / 180.));
-    for(const Adjacency::Item* t = m_vertex_tets.begin(v); t != m_vertex_tets.end(v); ++t)
+    for(const Tetrahedron* t = m_stars.begin(v); t != m_stars.end(v); ++t)
     {
       const std::array<Coord3, 4> c = corners(*t, v, x);
-      const std::array<Soup_index, 4>& tet = m_soup.tetrahedra[*t];
+      const Tetrahedron& tet = *t;
       const int corner = int(std::find(tet.begin(), tet.end(), v) - tet.begin());
       const Tet_normals<double> normals = tet_normals<double>(c[0], c[1], c[2], c[3]);
       for_each_dihedral_angle_up_to(normals, upper, cos_upper, [&](const int e, double) {
@@ -994,8 +999,8 @@ class Boundary_smoother
     {
       const std::size_t v = m_vertices[i];
       std::size_t l = 0;
-      for(const Adjacency::Item* t = m_vertex_tets.begin(v); t != m_vertex_tets.end(v); ++t)
-        for(const std::size_t w : m_soup.tetrahedra[*t])
+      for(const Tetrahedron* t = m_stars.begin(v); t != m_stars.end(v); ++t)
+        for(const std::size_t w : *t)
           if(w < v)
             l = (std::max)(l, level[w]);
       level[v] = l + 1;
@@ -1013,19 +1018,23 @@ class Boundary_smoother
   // the bit in any order.
   double floor() const
   {
-    std::vector<char> in_a_star = vector_in_huge_pages<char>(m_soup.tetrahedra.size(), 0);
+    std::vector<char> movable(m_soup.points.size(), 0);
     for(const std::size_t v : m_vertices)
-      for(const Adjacency::Item* t = m_vertex_tets.begin(v); t != m_vertex_tets.end(v); ++t)
-        in_a_star[*t] = 1;
-    const std::size_t blocks = (in_a_star.size() + parallel_grain - 1) / parallel_grain;
+      movable[v] = 1;
+    const auto in_a_star = [&](const Tetrahedron& tet) {
+      return movable[tet[0]] || movable[tet[1]] || movable[tet[2]] || movable[tet[3]];
+    };
+    const std::size_t n = m_soup.tetrahedra.size();
+    const std::size_t blocks = (n + parallel_grain - 1) / parallel_grain;
     std::vector<double> block_min(blocks, 180.);
     parallel_for_blocks(blocks, [&](std::size_t first, std::size_t last) {
       for(std::size_t b = first; b < last; ++b)
       {
         double smallest = 180, cos_smallest = -1;
-        for(std::size_t t = b * parallel_grain; t < (std::min)(in_a_star.size(), (b + 1) * parallel_grain); ++t)
-          if(in_a_star[t])
-            smallest = tet_min_angle(t, no_vertex, Coord3{0, 0, 0}, smallest, cos_smallest, &cos_smallest);
+        for(std::size_t t = b * parallel_grain; t < (std::min)(n, (b + 1) * parallel_grain); ++t)
+          if(in_a_star(m_soup.tetrahedra[t]))
+            smallest =
+              tet_min_angle(m_soup.tetrahedra[t], no_vertex, Coord3{0, 0, 0}, smallest, cos_smallest, &cos_smallest);
         block_min[b] = smallest;
       }
     }, 1);
@@ -1063,7 +1072,7 @@ public:
     : m_soup(soup), m_bound_deg(bound_deg), m_triangles(boundary_triangles(soup)),
       m_vertices(movable_vertices(soup, m_triangles)),
       m_vertex_triangles(triangles_around_vertices(soup.points.size(), m_triangles)),
-      m_vertex_tets(vertex_tets(soup, m_vertex_triangles)),
+      m_stars(stars(soup, m_vertex_triangles)),
       m_triangle_neighbours(triangle_neighbours(m_triangles, m_vertex_triangles)),
       m_mean_edge_length(mean_edge_length()), m_levels(sweep_levels()), m_floor(floor())
   {}
