@@ -886,8 +886,7 @@ class Boundary_smoother
     for(const Tetrahedron* t = m_stars.begin(v); t != m_stars.end(v); ++t)
     {
       const std::array<Coord3, 4> c = corners(*t, v, x);
-      const Tetrahedron& tet = *t;
-      const int corner = int(std::find(tet.begin(), tet.end(), v) - tet.begin());
+      const int corner = int(std::find(t->begin(), t->end(), v) - t->begin());
       const Tet_normals<double> normals = tet_normals<double>(c[0], c[1], c[2], c[3]);
       for_each_dihedral_angle_up_to(normals, upper, cos_upper, [&](const int e, double) {
         const Coord3 g = edge_dihedral_angle_gradient_deg(c, normals, e, corner);
