@@ -26,6 +26,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -383,40 +384,56 @@ void decompose_stencils(const Lattice& lattice, const std::vector<std::int8_t>& 
                         Domain domain, Tetrahedron_soup<Point_3>& soup, std::size_t& steiner_points)
 {
   constexpr Soup_index no_vertex = (std::numeric_limits<Soup_index>::max)();
+  // The surviving cut points, numbered after the lattice nodes in edge order. In parallel blocks, as the block sizes
+  // below: the edges are large records, and reading them in one thread was about a tenth of the stage.
+  const std::vector<std::size_t> surviving = parallel_gather<std::size_t>(
+    cuts.edges.size(), [&](std::size_t first, std::size_t last, std::vector<std::size_t>& out) {
+      for(std::size_t e = first; e < last; ++e)
+        if(signs[cuts.edges[e].inside] > 0 && signs[cuts.edges[e].outside] < 0)
+          out.push_back(e);
+    });
+  const std::size_t cut_points = surviving.size();
   std::vector<Soup_index> cut_vertex(cuts.edges.size(), no_vertex);
-  std::size_t cut_points = 0;
-  for(std::size_t e = 0; e < cuts.edges.size(); ++e)
-    if(signs[cuts.edges[e].inside] > 0 && signs[cuts.edges[e].outside] < 0)
-      cut_vertex[e] = Soup_index(lattice.nodes.size() + cut_points++);
+  parallel_for_blocks(cut_points, [&](std::size_t first, std::size_t last) {
+    for(std::size_t k = first; k < last; ++k)
+      cut_vertex[surviving[k]] = Soup_index(lattice.nodes.size() + k);
+  });
 
   const std::size_t n = lattice.tets.size();
   const std::size_t blocks = (n + parallel_grain - 1) / parallel_grain;
   std::vector<const Decided_tet*> first_decided(blocks + 1, decided.data() + decided.size());
   const auto block_end = [n](std::size_t b) { return (std::min)(n, (b + 1) * parallel_grain); };
-  for(std::size_t b = 0; b < blocks; ++b)
-    first_decided[b] = decided.data() + (std::lower_bound(decided.begin(), decided.end(), b * parallel_grain,
-                                                          [](const Decided_tet& x, std::size_t t) { return x.tet < t; }) -
-                                         decided.begin());
-  std::vector<std::size_t> tet_offset(blocks + 1, 0), point_offset(blocks + 1, lattice.nodes.size() + cut_points);
-  for(std::size_t b = 0; b < blocks; ++b)
-  {
-    const Block_size size(first_decided[b], first_decided[b + 1], b * parallel_grain, block_end(b));
-    tet_offset[b + 1] = tet_offset[b] + size.tetrahedra;
-    point_offset[b + 1] = point_offset[b] + size.steiner_points;
-  }
+  parallel_for_blocks(blocks, [&](std::size_t first, std::size_t last) {
+    for(std::size_t b = first; b < last; ++b)
+      first_decided[b] = decided.data() + (std::lower_bound(decided.begin(), decided.end(), b * parallel_grain,
+                                                            [](const Decided_tet& x, std::size_t t) { return x.tet < t; }) -
+                                           decided.begin());
+  }, 1);
+  // the blocks' sizes at b + 1, then summed into offsets
+  std::vector<std::size_t> tet_offset(blocks + 1, 0), point_offset(blocks + 1, 0);
+  parallel_for_blocks(blocks, [&](std::size_t first, std::size_t last) {
+    for(std::size_t b = first; b < last; ++b)
+    {
+      const Block_size size(first_decided[b], first_decided[b + 1], b * parallel_grain, block_end(b));
+      tet_offset[b + 1] = size.tetrahedra;
+      point_offset[b + 1] = size.steiner_points;
+    }
+  }, 1);
+  point_offset[0] = lattice.nodes.size() + cut_points;
+  std::partial_sum(tet_offset.begin(), tet_offset.end(), tet_offset.begin());
+  std::partial_sum(point_offset.begin(), point_offset.end(), point_offset.begin());
   if(point_offset[blocks] > std::size_t(no_vertex))
     throw std::length_error("the mesh would have " + std::to_string(point_offset[blocks]) +
                             " vertices, more than the 2^32 - 1 a Tetrahedron_soup indexes");
   steiner_points = point_offset[blocks] - point_offset[0];
   reserve_in_huge_pages(soup.points, point_offset[blocks]);
   soup.points.resize(point_offset[blocks]);
-  parallel_for_blocks(cuts.edges.size(), [&](std::size_t first, std::size_t last) {
-    for(std::size_t e = first; e < last; ++e)
-      if(cut_vertex[e] != no_vertex)
-      {
-        const Coord3 p = cut_point_coordinates(lattice, cuts.edges[e]);
-        soup.points[cut_vertex[e]] = Point_3(p[0], p[1], p[2]);
-      }
+  parallel_for_blocks(cut_points, [&](std::size_t first, std::size_t last) {
+    for(std::size_t k = first; k < last; ++k)
+    {
+      const Coord3 p = cut_point_coordinates(lattice, cuts.edges[surviving[k]]);
+      soup.points[lattice.nodes.size() + k] = Point_3(p[0], p[1], p[2]);
+    }
   });
   cuts = Cut_points();
 
@@ -425,7 +442,8 @@ void decompose_stencils(const Lattice& lattice, const std::vector<std::int8_t>& 
       soup.points[v] = Point_3(lattice.nodes[v][0], lattice.nodes[v][1], lattice.nodes[v][2]);
   });
   // Zeroed in one thread (std::vector's resize): zeroing the three arrays side by side was 2-3 times slower in
-  // some runs on two threads (bunny00 at depth 7; their first touch from two threads at once).
+  // some runs on two threads (bunny00 at depth 7; their first touch from two threads at once), and so was zeroing
+  // these two while the other thread copied the nodes (0.109 and 0.115 s in 2 of 7 runs, against 0.024-0.034 s).
   reserve_in_huge_pages(soup.tetrahedra, tet_offset[blocks]);
   reserve_in_huge_pages(soup.subdomain_indices, tet_offset[blocks]);
   soup.tetrahedra.resize(tet_offset[blocks]);
