@@ -16,6 +16,8 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <boost/iterator/counting_iterator.hpp>
+
 #include <gtest/gtest.h>
 
 #include "test_soups.h"
@@ -398,6 +400,54 @@ TEST(BCC_smoothing, near_input_triangles_answer_as_the_tree)
     }
   }
   EXPECT_EQ(checked, 5 * vertices.size());
+}
+
+// Each group's row holds exactly the triangles meeting its box, in the order of the tree's queries: the rows are
+// built from the triangles' side (each against the groups near its box), which must miss none, also on the cube
+// boundaries. The vertices sit on a lattice of the grid's own step, so that boxes and triangles touch exactly.
+TEST(BCC_smoothing, near_input_triangles_rows_are_the_triangles_meeting_their_box)
+{
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<std::array<BI::Coord3, 3> > triangles;
+  for(int k = 0; k < 300; ++k)
+  {
+    // every other triangle with its corners on the lattice of the boxes' faces at reach 0.125
+    const auto corner = [&]() { return k % 2 ? 4 * u(rng) : 0.125 * std::round(32 * u(rng)); };
+    const BI::Coord3 a = {corner(), corner(), corner()};
+    std::array<BI::Coord3, 3> t = {a, a, a};
+    for(std::size_t i = 1; i < 3; ++i)
+      for(std::size_t d = 0; d < 3; ++d)
+        t[i][d] += 0.25 * std::round(4 * u(rng)) + (k % 2 ? 0.1 * u(rng) : 0.);
+    triangles.push_back(t);
+  }
+  const BI::Input_surface<K> input(triangles);
+  std::vector<BI::Coord3> vertices;
+  for(int k = 0; k < 400; ++k)
+    vertices.push_back({0.25 * std::round(16 * u(rng)), 0.25 * std::round(16 * u(rng)), 0.25 * std::round(16 * u(rng))});
+  const std::vector<std::size_t> order = input.tree_order();
+  std::vector<std::size_t> rank(order.size());
+  for(std::size_t k = 0; k < order.size(); ++k)
+    rank[order[k]] = k;
+  for(const double reach : {0.125, 0.25, 0.7})
+  {
+    const BI::Near_input_triangles<K> near(input, vertices, reach);
+    ASSERT_GT(near.number_of_groups(), 10u);
+    std::size_t pairs = 0;
+    for(std::size_t g = 0; g < near.number_of_groups(); ++g)
+    {
+      std::vector<std::size_t> expected;
+      for(const std::size_t t : order)
+        if(input.meets(near.box(g), t))
+          expected.push_back(t);
+      const std::vector<std::size_t> row(near.row_begin(g), near.row_end(g));
+      EXPECT_EQ(row, expected) << "reach " << reach << ", group " << g;
+      pairs += row.size();
+    }
+    EXPECT_GT(pairs, 200u) << reach;
+  }
+  ASSERT_EQ(order.size(), input.number_of_triangles());
+  EXPECT_TRUE(std::is_permutation(order.begin(), order.end(), boost::counting_iterator<std::size_t>(0)));
 }
 
 TEST(BCC_smoothing, corner_tree_reaches_the_corners_of_a_large_triangle_below_the_query)

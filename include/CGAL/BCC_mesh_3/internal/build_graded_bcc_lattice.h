@@ -53,6 +53,7 @@
 
 #include <CGAL/BCC_mesh_3/internal/build_octree.h>
 #include <CGAL/BCC_mesh_3/internal/huge_pages.h>
+#include <CGAL/BCC_mesh_3/internal/packed_key_index.h>
 #include <CGAL/BCC_mesh_3/internal/parallel.h>
 #include <CGAL/BCC_mesh_3/internal/types.h>
 
@@ -143,76 +144,6 @@ inline Int3 mid(const Int3& a, const Int3& b)
 {
   return {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2};
 }
-
-// The node of each lattice point, by the point's packed integer coordinates (keys below 2^63): open addressing with
-// linear probing in a power-of-two table at most half full. The builder looks up four nodes per tetrahedron, and
-// std::unordered_map's allocated entry per node and pointer chase per lookup were most of the stage's time.
-class Node_index
-{
-  static constexpr std::uint64_t no_key = ~std::uint64_t(0);
-  std::vector<std::uint64_t> m_keys;
-  std::vector<Node_id> m_ids;
-  std::size_t m_size = 0;
-  int m_shift = 64;
-
-  // Fibonacci hashing: the top bits of key times 2^64 / golden ratio
-  std::size_t slot(const std::uint64_t key) const { return std::size_t((key * 0x9E3779B97F4A7C15ull) >> m_shift); }
-  std::size_t probe(const std::uint64_t key) const // the slot of key, or the empty slot where it would go
-  {
-    const std::size_t mask = m_keys.size() - 1;
-    std::size_t i = slot(key);
-    while(m_keys[i] != key && m_keys[i] != no_key)
-      i = (i + 1) & mask;
-    return i;
-  }
-  void rehash(const std::size_t capacity)
-  {
-    std::vector<std::uint64_t> keys(capacity, no_key);
-    std::vector<Node_id> ids(capacity);
-    m_shift = 64;
-    for(std::size_t c = capacity; c > 1; c /= 2)
-      --m_shift;
-    keys.swap(m_keys);
-    ids.swap(m_ids);
-    for(std::size_t i = 0; i < keys.size(); ++i)
-      if(keys[i] != no_key)
-      {
-        const std::size_t j = probe(keys[i]);
-        m_keys[j] = keys[i];
-        m_ids[j] = ids[i];
-      }
-  }
-
-public:
-  Node_index() { rehash(16); }
-  void reserve(const std::size_t n)
-  {
-    std::size_t capacity = 16;
-    while(capacity < 2 * n)
-      capacity *= 2;
-    if(capacity > m_keys.size())
-      rehash(capacity);
-  }
-  // the node of key, inserted as `id` if it had none; and whether it was inserted
-  std::pair<Node_id, bool> insert(const std::uint64_t key, const Node_id id)
-  {
-    if(2 * (m_size + 1) > m_keys.size())
-      rehash(2 * m_keys.size());
-    const std::size_t i = probe(key);
-    if(m_keys[i] == key)
-      return {m_ids[i], false};
-    m_keys[i] = key;
-    m_ids[i] = id;
-    ++m_size;
-    return {id, true};
-  }
-  // the node of key, or null
-  const Node_id* find(const std::uint64_t key) const
-  {
-    const std::size_t i = probe(key);
-    return m_keys[i] == key ? &m_ids[i] : nullptr;
-  }
-};
 
 class Builder
 {
@@ -496,7 +427,7 @@ private:
 
   const Bcc_octree& m_octree;
   Graded_bcc_lattice& m_lattice;
-  Node_index m_index;
+  Packed_key_index m_index; // the node of each lattice point, by its packed integer coordinates
   double m_step = 0;
 };
 

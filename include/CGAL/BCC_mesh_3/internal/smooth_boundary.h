@@ -39,6 +39,7 @@
 #include <CGAL/BCC_mesh_3/internal/coord3_operations.h>
 #include <CGAL/BCC_mesh_3/internal/dihedral_angles.h>
 #include <CGAL/BCC_mesh_3/internal/huge_pages.h>
+#include <CGAL/BCC_mesh_3/internal/packed_key_index.h>
 #include <CGAL/BCC_mesh_3/internal/parallel.h>
 #include <CGAL/BCC_mesh_3/internal/soup_boundary_faces.h>
 
@@ -67,6 +68,7 @@
 #include <limits>
 #include <memory>
 #include <numeric>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -213,13 +215,21 @@ public:
   bool empty() const { return m_triangles.empty(); }
   const std::vector<Coord3>& vertices() const { return m_vertices; }
   Coord3 closest_point(const Coord3& p) const { return to_coord3(m_tree.closest_point(to_point(p))); }
-  // calls out(index) for the triangles meeting `box`, in the tree's order
-  template <class Out>
-  void triangles_meeting(const Bbox_3& box, const Out& out) const
+  std::size_t number_of_triangles() const { return m_triangles.size(); }
+  Bbox_3 bbox_of(const std::size_t t) const { return m_triangles[t].bbox(); }
+  // whether triangle t meets `box`: the predicate the tree's box queries decide with
+  bool meets(const Bbox_3& box, const std::size_t t) const { return Kernel().do_intersect_3_object()(box, m_triangles[t]); }
+  // The triangles' indices in the tree's order, the order in which its queries list them: a query on the tree's
+  // own box lists them all.
+  std::vector<std::size_t> tree_order() const
   {
-    m_tree.all_intersected_primitives(box, boost::make_function_output_iterator([&](const auto triangle) {
-      out(std::size_t(triangle - m_triangles.cbegin()));
-    }));
+    std::vector<std::size_t> order;
+    order.reserve(m_triangles.size());
+    if(!m_triangles.empty())
+      m_tree.all_intersected_primitives(m_tree.bbox(), boost::make_function_output_iterator([&](const auto triangle) {
+        order.push_back(std::size_t(triangle - m_triangles.cbegin()));
+      }));
+    return order;
   }
   // The closest point to p on the triangles of [first, last) (indices) when one is within `radius` of p, a later
   // one winning a tie as in the tree's own search; false if none is. A triangle whose box lies farther than the
@@ -267,9 +277,8 @@ public:
 // that holds their first position; a group's row holds the triangles meeting its cube widened by `reach` (its box).
 // A question at p with a point h of the input is answered from the row when the ball around p through h lies in
 // the box: every triangle as near to p as h meets the ball, so it is in the row, and the nearest of the row is the
-// nearest of all. Otherwise the tree answers, with h as its hint. One tree query per group builds the rows; at
-// near_input_reach a group holds about one vertex (bunny00 at depth 7: 105,498 groups of 111,424 vertices, 0.27 s on
-// one thread).
+// nearest of all. Otherwise the tree answers, with h as its hint. At near_input_reach a group holds about one vertex
+// (bunny00 at depth 7: 105,498 groups of 111,424 vertices).
 template <class Kernel>
 class Near_input_triangles
 {
@@ -277,6 +286,55 @@ class Near_input_triangles
   std::vector<std::size_t> m_group; // of each vertex, by position
   std::vector<Bbox_3> m_boxes;      // of each group
   Adjacency m_rows;                 // of each group
+
+  using Key = std::array<std::int64_t, 3>; // a group's cube, in steps of the grid's side from its origin
+
+  // The rows of the groups of cube `keys` (increasing, each coordinate at least 0): the triangles meeting each group's
+  // box, in the tree's order, as one tree query per group would list them (those queries took 0.44-0.51 s on bunny00
+  // at depth 7, one thread). A triangle is tested against the groups whose box can meet its box, then exactly as the
+  // tree's leaves test it. The cube k (per coordinate) has a box meeting [a, b] when
+  // (a - reach) / side - 1 <= k <= (b + reach) / side; the bounds are taken a millionth of a cube wider, far more than
+  // their rounding. The groups of a column (x, y) are consecutive in `keys`, found through a table of the columns.
+  Adjacency rows(const std::vector<Key>& keys, const Coord3& origin, const double side, const double reach) const
+  {
+    const auto column = [](const std::int64_t x, const std::int64_t y) { return (std::uint64_t(x) << 32) | std::uint64_t(y); };
+    Packed_key_index columns;
+    for(std::size_t g = 0; g < keys.size(); ++g)
+    {
+      if(keys[g][0] >= (std::int64_t(1) << 31) || keys[g][1] >= (std::int64_t(1) << 32))
+        throw std::length_error("the smoothing's grid of boundary vertices is more than 2^31 cubes wide");
+      if(g == 0 || keys[g][0] != keys[g - 1][0] || keys[g][1] != keys[g - 1][1])
+        columns.insert(column(keys[g][0], keys[g][1]), Adjacency::checked(g));
+    }
+    const std::vector<std::size_t> order = m_input.tree_order();
+    const std::vector<std::array<std::uint32_t, 2> > pairs = parallel_gather<std::array<std::uint32_t, 2> >(
+      order.size(), [&](std::size_t first, std::size_t last, std::vector<std::array<std::uint32_t, 2> >& out) {
+        for(std::size_t k = first; k < last; ++k)
+        {
+          const std::size_t t = order[k];
+          const Bbox_3 b = m_input.bbox_of(t);
+          Key lo, hi;
+          for(int d = 0; d < 3; ++d)
+          {
+            lo[std::size_t(d)] = std::int64_t(std::ceil((b.min(d) - origin[d] - reach) / side - 1 - 1e-6));
+            hi[std::size_t(d)] = std::int64_t(std::floor((b.max(d) - origin[d] + reach) / side + 1e-6));
+          }
+          for(std::int64_t x = (std::max)(lo[0], std::int64_t(0)); x <= hi[0]; ++x)
+            for(std::int64_t y = (std::max)(lo[1], std::int64_t(0)); y <= hi[1]; ++y)
+            {
+              const std::uint32_t* start = columns.find(column(x, y));
+              for(std::size_t g = start ? *start : keys.size();
+                  g < keys.size() && keys[g][0] == x && keys[g][1] == y && keys[g][2] <= hi[2]; ++g)
+                if(keys[g][2] >= lo[2] && do_overlap(m_boxes[g], b) && m_input.meets(m_boxes[g], t))
+                  out.push_back({std::uint32_t(g), Adjacency::checked(t)});
+            }
+        }
+      });
+    return Adjacency(keys.size(), [&pairs](auto&& add) {
+      for(const auto& p : pairs)
+        add(p[0], p[1]);
+    });
+  }
 
   // whether the ball around p of radius r lies in the box of vertex i's group, with a margin for the rounding of r
   // and p (never when there are no groups: no vertices, or no positive reach)
@@ -313,20 +371,21 @@ public:
       for(int k = 0; k < 3; ++k)
         origin[k] = (std::min)(origin[k], c[k]);
     const auto cube = [&](const Coord3& c) {
-      std::array<std::int64_t, 3> key;
+      Key key;
       for(int k = 0; k < 3; ++k)
         key[k] = std::int64_t(std::floor((c[k] - origin[k]) / side));
       return key;
     };
-    std::vector<std::pair<std::array<std::int64_t, 3>, std::size_t> > keyed(centres.size());
+    std::vector<std::pair<Key, std::size_t> > keyed(centres.size());
     for(std::size_t i = 0; i < centres.size(); ++i)
       keyed[i] = {cube(centres[i]), i};
     std::sort(keyed.begin(), keyed.end());
+    std::vector<Key> keys; // of each group, increasing
     for(std::size_t k = 0; k < keyed.size(); ++k)
     {
       if(k == 0 || keyed[k].first != keyed[k - 1].first)
       {
-        const std::array<std::int64_t, 3>& key = keyed[k].first;
+        const Key& key = keyed[k].first;
         std::array<double, 3> lo, hi;
         for(int d = 0; d < 3; ++d)
         {
@@ -334,24 +393,17 @@ public:
           hi[std::size_t(d)] = origin[d] + double(key[std::size_t(d)] + 1) * side + reach;
         }
         m_boxes.emplace_back(lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]);
+        keys.push_back(key);
       }
       m_group[keyed[k].second] = m_boxes.size() - 1;
     }
-    std::vector<std::size_t> counts(m_boxes.size());
-    m_rows.items = parallel_gather<Adjacency::Item>(
-      m_boxes.size(), [&](std::size_t first, std::size_t last, std::vector<Adjacency::Item>& out) {
-        for(std::size_t g = first; g < last; ++g)
-        {
-          const std::size_t before = out.size();
-          input.triangles_meeting(m_boxes[g], [&out](const std::size_t t) { out.push_back(Adjacency::checked(t)); });
-          counts[g] = out.size() - before;
-        }
-      });
-    m_rows.offsets.assign(m_boxes.size() + 1, 0);
-    std::partial_sum(counts.begin(), counts.end(), m_rows.offsets.begin() + 1);
+    m_rows = rows(keys, origin, side, reach);
   }
-
   const Input_surface<Kernel>& input() const { return m_input; }
+  std::size_t number_of_groups() const { return m_boxes.size(); }
+  const Bbox_3& box(const std::size_t g) const { return m_boxes[g]; }
+  const Adjacency::Item* row_begin(const std::size_t g) const { return m_rows.begin(g); }
+  const Adjacency::Item* row_end(const std::size_t g) const { return m_rows.end(g); }
   // the input's closest point to p, for vertex i
   Coord3 closest_point(const std::size_t i, const Coord3& p) const
   {
