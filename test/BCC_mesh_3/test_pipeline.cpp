@@ -42,6 +42,7 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <random>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -582,6 +583,82 @@ TEST(BCC_pipeline, cut_exactly_at_default_lambda_does_not_snap)
   // x0 = 0.2 (the double): cell edges cut at exactly 0.2 from the outside corner, compared with the
   // double 0.2; the centre edges are cut at 0.3 from the inside centre (no tie).
   check_tie(0.2, 0.2, 13 * 13, false);
+}
+
+// The crossing nearest to p over every face, by the rules of Triangle_mesh_oracle::crossing(): the faces the
+// segment meets with p and q strictly on either side of their plane, the nearest position, the smallest plane
+// among equal positions; none gives the midpoint crossing.
+BI::Crossing_parameter crossing_over_all_faces(const Mesh& m, const BI::Coord3& p, const BI::Coord3& q)
+{
+  const Point pp(p[0], p[1], p[2]), qq(q[0], q[1], q[2]);
+  bool found = false;
+  BI::Crossing_parameter best;
+  for(const auto& t : triangles_of(m))
+  {
+    const CGAL::Orientation op = CGAL::orientation(t[0], t[1], t[2], pp), oq = CGAL::orientation(t[0], t[1], t[2], qq);
+    if(!CGAL::do_intersect(K::Segment_3(pp, qq), K::Triangle_3(t[0], t[1], t[2])) || op == CGAL::COPLANAR ||
+       oq == CGAL::COPLANAR || op == oq)
+      continue;
+    std::array<BI::Coord3, 3> plane;
+    for(std::size_t i = 0; i < 3; ++i)
+      plane[i] = {t[i].x(), t[i].y(), t[i].z()};
+    const BI::Crossing_parameter c(p, q, plane);
+    const CGAL::Comparison_result r = found ? BI::compare_positions(c, true, best, true) : CGAL::SMALLER;
+    if(r == CGAL::SMALLER || (r == CGAL::EQUAL && c.plane < best.plane))
+    {
+      best = c;
+      found = true;
+    }
+  }
+  return found ? best : BI::midpoint_crossing(p, q);
+}
+
+// The oracle answers a batch of segments by runs of nearby segments sharing one tree query: each answer must be
+// the one over every face, whatever run the segment falls in. Segments of random length and direction near the
+// surface of a box with a cavity (ordered along x, so that runs form, and shuffled), and lattice-aligned ones through
+// the faces' edges and corners (the ties between faces).
+TEST(BCC_pipeline, oracle_crossings_by_runs_are_those_over_every_face)
+{
+  const Mesh input = box_with_cavity(8, 2, 4);
+  const Oracle oracle(input, input.points(), K());
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<std::array<BI::Coord3, 2> > segments;
+  while(segments.size() < 3000)
+  {
+    const BI::Coord3 p = {-1 + 10 * u(rng), -1 + 10 * u(rng), -1 + 10 * u(rng)};
+    const double length = segments.size() % 3 ? 0.5 * u(rng) : 3 * u(rng);
+    const BI::Coord3 q = {p[0] + length * (2 * u(rng) - 1), p[1] + length * (2 * u(rng) - 1), p[2] + length * (2 * u(rng) - 1)};
+    if(oracle.sign(p) == CGAL::POSITIVE && oracle.sign(q) == CGAL::NEGATIVE)
+      segments.push_back({p, q});
+  }
+  std::sort(segments.begin(), segments.end());
+  std::size_t aligned = 0;
+  for(int i = 0; i <= 8; ++i)
+    for(int j = 0; j <= 8; ++j)
+      for(const std::array<BI::Coord3, 2>& s : {std::array<BI::Coord3, 2>{{{i * 1., j * 1., 0.5}, {i * 1., j * 1., -0.5}}},
+                                                std::array<BI::Coord3, 2>{{{0.5, i * 1., j * 1.}, {-0.5, i * 1., j * 1.}}},
+                                                std::array<BI::Coord3, 2>{{{i * 1., 3.5, j * 1.}, {i * 1., 4.5, j * 1.}}}})
+        if(oracle.sign(s[0]) == CGAL::POSITIVE && oracle.sign(s[1]) == CGAL::NEGATIVE)
+        {
+          segments.push_back(s);
+          ++aligned;
+        }
+  EXPECT_GT(aligned, 50u);
+  for(const bool shuffled : {false, true})
+  {
+    if(shuffled)
+      std::shuffle(segments.begin(), segments.end(), rng);
+    std::vector<BI::Crossing_parameter> batch;
+    oracle.crossings(segments, batch);
+    ASSERT_EQ(batch.size(), segments.size());
+    for(std::size_t i = 0; i < segments.size(); ++i)
+    {
+      const BI::Crossing_parameter expected = crossing_over_all_faces(input, segments[i][0], segments[i][1]);
+      EXPECT_EQ(batch[i].plane, expected.plane) << i << (shuffled ? " shuffled" : "");
+      EXPECT_EQ(batch[i].t(), expected.t()) << i << (shuffled ? " shuffled" : "");
+    }
+  }
 }
 
 // ---- (d) the public meshes -----------------------------------------------------------------------

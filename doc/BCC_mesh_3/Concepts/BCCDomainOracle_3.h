@@ -13,9 +13,9 @@ coordinates), and describes a crossing by a plane through three double points, s
 comparison exactly (see `CGAL::BCC_mesh_3::internal::Crossing_parameter`: the position on the edge from `p` to `q`
 is `|orient(plane, p)| / (|orient(plane, p)| + |orient(plane, q)|)`).
 
-With the named parameter `threads` other than 1, `sign()` and `crossing()` are called from several threads at
-once: a model must allow concurrent calls of these const functions (build caches before the first query), and
-each answer must depend on its arguments only, so that the mesh does not depend on the number of threads.
+With the named parameter `threads` other than 1, `sign()`, `crossing()` and `crossings()` are called from several
+threads at once: a model must allow concurrent calls of these const functions (build caches before the first query),
+and each answer must depend on its arguments only, so that the mesh does not depend on the number of threads.
 
 \cgalHasModel `CGAL::BCC_mesh_3::internal::Triangle_mesh_oracle` (closed triangle meshes, exact)
 \cgalHasModel `CGAL::BCC_mesh_3::internal::Winding_number_oracle` (any triangle soup: generalized winding number)
@@ -34,4 +34,12 @@ public:
   /// If the surface crosses the segment several times, the crossing nearest to `p` is returned.
   /// \pre `sign(p) == CGAL::POSITIVE` and `sign(q) == CGAL::NEGATIVE`.
   CGAL::BCC_mesh_3::internal::Crossing_parameter crossing(const Coord3& p, const Coord3& q) const;
+
+  /// resizes `out` to `segments.size()` and writes in `out[i]` what `crossing(segments[i][0], segments[i][1])`
+  /// returns. The mesher asks for its cut points this way, a block of lattice edges at a time, ordered by node so
+  /// that nearby edges follow each other: a model may share work among them (the triangle mesh model asks its AABB
+  /// tree once for a run of nearby edges instead of once per edge), but each answer must be the same as alone.
+  /// \pre `sign(segments[i][0]) == CGAL::POSITIVE` and `sign(segments[i][1]) == CGAL::NEGATIVE` for every `i`.
+  void crossings(const std::vector<std::array<Coord3, 2> >& segments,
+                 std::vector<CGAL::BCC_mesh_3::internal::Crossing_parameter>& out) const;
 };

@@ -71,6 +71,8 @@ void compute_cut_points(const Lattice& lattice, const std::vector<std::int8_t>& 
   reserve_in_huge_pages(cuts.edges, cuts.keys.size());
   cuts.edges.resize(cuts.keys.size());
   parallel_for_blocks(cuts.keys.size(), [&](std::size_t first, std::size_t last) {
+    std::vector<std::array<Coord3, 2> > segments;
+    std::vector<Crossing_parameter> crossings;
     for(std::size_t i = first; i < last; ++i)
     {
       Node_id u = Node_id(cuts.keys[i] >> 32), v = Node_id(cuts.keys[i] & 0xFFFFFFFFu);
@@ -78,7 +80,12 @@ void compute_cut_points(const Lattice& lattice, const std::vector<std::int8_t>& 
         std::swap(u, v);
       cuts.edges[i].inside = u;
       cuts.edges[i].outside = v;
-      cuts.edges[i].crossing = oracle.crossing(lattice.nodes[u], lattice.nodes[v]);
+      segments.push_back({lattice.nodes[u], lattice.nodes[v]});
+    }
+    oracle.crossings(segments, crossings);
+    for(std::size_t i = first; i < last; ++i)
+    {
+      cuts.edges[i].crossing = crossings[i - first];
       cuts.edges[i].t = cuts.edges[i].crossing.t();
     }
   }, 256);

@@ -11,10 +11,14 @@
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
+#include <CGAL/Bbox_3.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <algorithm>
 #include <array>
+#include <cstddef>
+#include <iterator>
 #include <memory>
 #include <vector>
 
@@ -68,19 +72,79 @@ public:
   // Precondition: sign(p) == POSITIVE and sign(q) == NEGATIVE.
   Crossing_parameter crossing(const Coord3& p, const Coord3& q) const
   {
+    std::vector<Crossing_parameter> c;
+    crossings({{p, q}}, c);
+    return c.front();
+  }
+
+  // crossing() of every segment {p, q} of `segments`, in `out`. A run of consecutive segments whose box stays
+  // within a few lengths of its first segment shares one tree query for that box: the cut points pass their edges
+  // ordered by node, so that neighbours follow each other, and one query per segment (a descent from the root,
+  // some 2 microseconds) was most of that stage's time.
+  void crossings(const std::vector<std::array<Coord3, 2> >& segments, std::vector<Crossing_parameter>& out) const
+  {
+    out.resize(segments.size());
+    std::vector<typename Primitive::Id> ids;
+    std::vector<Near_triangle> near;
+    for(std::size_t first = 0; first < segments.size();)
+    {
+      Bbox_3 run = box_of(segments[first]);
+      const double reach = run_reach * (std::max)({run.x_span(), run.y_span(), run.z_span()});
+      std::size_t last = first + 1;
+      for(; last < segments.size() && last - first < max_run; ++last)
+      {
+        const Bbox_3 wider = run + box_of(segments[last]);
+        if((std::max)({wider.x_span(), wider.y_span(), wider.z_span()}) > reach)
+          break;
+        run = wider;
+      }
+      ids.clear();
+      m_tree.all_intersected_primitives(run, std::back_inserter(ids));
+      near.clear();
+      for(const auto f : ids)
+      {
+        const auto h = halfedge(f, m_tm);
+        const typename GeomTraits::Triangle_3 t(get(m_vpm, source(h, m_tm)), get(m_vpm, target(h, m_tm)),
+                                                get(m_vpm, target(next(h, m_tm), m_tm)));
+        near.push_back({t.bbox(), t});
+      }
+      for(std::size_t i = first; i < last; ++i)
+        out[i] = nearest_crossing(segments[i][0], segments[i][1], near);
+      first = last;
+    }
+  }
+
+private:
+  static constexpr double run_reach = 4; // a run's box is at most this many times its first segment's widest span
+  static constexpr std::size_t max_run = 64;
+
+  struct Near_triangle
+  {
+    Bbox_3 box;
+    typename GeomTraits::Triangle_3 triangle;
+  };
+
+  static Bbox_3 box_of(const std::array<Coord3, 2>& s)
+  {
+    return Bbox_3((std::min)(s[0][0], s[1][0]), (std::min)(s[0][1], s[1][1]), (std::min)(s[0][2], s[1][2]),
+                  (std::max)(s[0][0], s[1][0]), (std::max)(s[0][1], s[1][1]), (std::max)(s[0][2], s[1][2]));
+  }
+
+  // The crossing nearest to p among the triangles of `near` (those meeting a box around the segment pq).
+  Crossing_parameter nearest_crossing(const Coord3& p, const Coord3& q, const std::vector<Near_triangle>& near) const
+  {
     const Point_3 pp(p[0], p[1], p[2]), qq(q[0], q[1], q[2]);
     const typename GeomTraits::Segment_3 segment(pp, qq);
-    std::vector<typename Primitive::Id> hits;
-    m_tree.all_intersected_primitives(segment, std::back_inserter(hits));
+    const Bbox_3 box = box_of({p, q});
     auto orientation = m_gt.orientation_3_object();
+    auto do_intersect = m_gt.do_intersect_3_object();
     bool found = false;
     Crossing_parameter best;
-    for(const auto f : hits)
+    for(const Near_triangle& n : near)
     {
-      const auto h = halfedge(f, m_tm);
-      const Point_3& t0 = get(m_vpm, source(h, m_tm));
-      const Point_3& t1 = get(m_vpm, target(h, m_tm));
-      const Point_3& t2 = get(m_vpm, target(next(h, m_tm), m_tm));
+      if(!do_overlap(box, n.box) || !do_intersect(segment, n.triangle))
+        continue;
+      const Point_3 &t0 = n.triangle[0], &t1 = n.triangle[1], &t2 = n.triangle[2];
       // A triangle coplanar with the segment, or touched only at an end, defines no crossing
       // parameter; the surface's sign change is then carried by a non-coplanar neighbour.
       const Orientation op = orientation(t0, t1, t2, pp), oq = orientation(t0, t1, t2, qq);

@@ -510,6 +510,14 @@ public:
     }
     return c[groups.back()];
   }
+
+  // crossing() of every segment {p, q} of `segments`, in `out`
+  void crossings(const std::vector<std::array<Coord3, 2> >& segments, std::vector<Crossing_parameter>& out) const
+  {
+    out.resize(segments.size());
+    for(std::size_t i = 0; i < segments.size(); ++i)
+      out[i] = crossing(segments[i][0], segments[i][1]);
+  }
 };
 
 } // namespace internal
