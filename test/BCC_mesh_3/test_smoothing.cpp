@@ -404,12 +404,20 @@ TEST(BCC_smoothing, near_input_triangles_answer_as_the_tree)
 
 // Each group's row holds exactly the triangles meeting its box, in the order of the tree's queries: the rows are
 // built from the triangles' side (each against the groups near its box), which must miss none, also on the cube
-// boundaries. The vertices sit on a lattice of the grid's own step, so that boxes and triangles touch exactly.
-TEST(BCC_smoothing, near_input_triangles_rows_are_the_triangles_meeting_their_box)
+// boundaries. The vertices sit on a lattice of the grid's own step, so that boxes and triangles touch exactly. With
+// long thin triangles across the grid, whose boxes reach many columns, the rows come from one tree query per group.
+namespace {
+
+void check_near_input_rows(const bool slivers)
 {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1, 1);
   std::vector<std::array<BI::Coord3, 3> > triangles;
+  for(int k = 0; slivers && k < 400; ++k)
+  {
+    const double z = 4 * u(rng);
+    triangles.push_back({BI::Coord3{-4, -4 + 0.002 * k, z}, BI::Coord3{4, 4, z + 0.5}, BI::Coord3{4, 4.05, z}});
+  }
   for(int k = 0; k < 300; ++k)
   {
     // every other triangle with its corners on the lattice of the boxes' faces at reach 0.125
@@ -426,13 +434,11 @@ TEST(BCC_smoothing, near_input_triangles_rows_are_the_triangles_meeting_their_bo
   for(int k = 0; k < 400; ++k)
     vertices.push_back({0.25 * std::round(16 * u(rng)), 0.25 * std::round(16 * u(rng)), 0.25 * std::round(16 * u(rng))});
   const std::vector<std::size_t> order = input.tree_order();
-  std::vector<std::size_t> rank(order.size());
-  for(std::size_t k = 0; k < order.size(); ++k)
-    rank[order[k]] = k;
   for(const double reach : {0.125, 0.25, 0.7})
   {
     const BI::Near_input_triangles<K> near(input, vertices, reach);
     ASSERT_GT(near.number_of_groups(), 10u);
+    EXPECT_EQ(near.built_by_tree_queries(), slivers) << reach;
     std::size_t pairs = 0;
     for(std::size_t g = 0; g < near.number_of_groups(); ++g)
     {
@@ -448,6 +454,14 @@ TEST(BCC_smoothing, near_input_triangles_rows_are_the_triangles_meeting_their_bo
   }
   ASSERT_EQ(order.size(), input.number_of_triangles());
   EXPECT_TRUE(std::is_permutation(order.begin(), order.end(), boost::counting_iterator<std::size_t>(0)));
+}
+
+} // namespace
+
+TEST(BCC_smoothing, near_input_triangles_rows_are_the_triangles_meeting_their_box)
+{
+  for(const bool slivers : {false, true})
+    check_near_input_rows(slivers);
 }
 
 TEST(BCC_smoothing, corner_tree_reaches_the_corners_of_a_large_triangle_below_the_query)

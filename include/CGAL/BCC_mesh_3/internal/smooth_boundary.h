@@ -108,6 +108,11 @@ constexpr double angle_tie_deg = 1e-4;
 // its length: four times this reach gave rows eight times as long, and the smoothing took about 4/3 as long at
 // depth 6 (doc/BCC_mesh_3/smoothing.md, "The rows' size").
 constexpr double near_input_reach = 0.25;
+// The rows of Near_input_triangles are built from the triangles' side unless their boxes reach more grid columns than
+// this many per group and triangle. A column's probe took about 0.1 microsecond, a tree query per group 3 (bunny00,
+// depth 6: 0.78M probes for 27k groups and 75k triangles, 7.6 per item; 7.0 to 8.8 on the public meshes at depths 6
+// and 7).
+constexpr std::size_t columns_per_item = 16;
 // A coordinate of the gradient of a star's smallest angle below this many degrees per mean boundary edge length
 // counts as 0: about 1% of the rates of a star's angles, which are tens of degrees per edge length.
 constexpr double gradient_tie_deg = 0.5;
@@ -218,7 +223,18 @@ public:
   std::size_t number_of_triangles() const { return m_triangles.size(); }
   Bbox_3 bbox_of(const std::size_t t) const { return m_triangles[t].bbox(); }
   // whether triangle t meets `box`: the predicate the tree's box queries decide with
-  bool meets(const Bbox_3& box, const std::size_t t) const { return Kernel().do_intersect_3_object()(box, m_triangles[t]); }
+  bool meets(const Bbox_3& box, const std::size_t t) const
+  {
+    return Kernel().do_intersect_3_object()(box, m_triangles[t]);
+  }
+  // calls out(index) for the triangles meeting `box`, in the tree's order
+  template <class Out>
+  void triangles_meeting(const Bbox_3& box, const Out& out) const
+  {
+    m_tree.all_intersected_primitives(box, boost::make_function_output_iterator([&](const auto triangle) {
+      out(std::size_t(triangle - m_triangles.cbegin()));
+    }));
+  }
   // The triangles' indices in the tree's order, the order in which its queries list them: a query on the tree's
   // own box lists them all.
   std::vector<std::size_t> tree_order() const
@@ -226,9 +242,7 @@ public:
     std::vector<std::size_t> order;
     order.reserve(m_triangles.size());
     if(!m_triangles.empty())
-      m_tree.all_intersected_primitives(m_tree.bbox(), boost::make_function_output_iterator([&](const auto triangle) {
-        order.push_back(std::size_t(triangle - m_triangles.cbegin()));
-      }));
+      triangles_meeting(m_tree.bbox(), [&order](const std::size_t t) { order.push_back(t); });
     return order;
   }
   // The closest point to p on the triangles of [first, last) (indices) when one is within `radius` of p, a later
@@ -286,46 +300,71 @@ class Near_input_triangles
   std::vector<std::size_t> m_group; // of each vertex, by position
   std::vector<Bbox_3> m_boxes;      // of each group
   Adjacency m_rows;                 // of each group
+  bool m_rows_by_tree_queries = false;
 
   using Key = std::array<std::int64_t, 3>; // a group's cube, in steps of the grid's side from its origin
 
   // The rows of the groups of cube `keys` (increasing, each coordinate at least 0): the triangles meeting each group's
-  // box, in the tree's order, as one tree query per group would list them (those queries took 0.44-0.51 s on bunny00
-  // at depth 7, one thread). A triangle is tested against the groups whose box can meet its box, then exactly as the
-  // tree's leaves test it. The cube k (per coordinate) has a box meeting [a, b] when
-  // (a - reach) / side - 1 <= k <= (b + reach) / side; the bounds are taken a millionth of a cube wider, far more than
-  // their rounding. The groups of a column (x, y) are consecutive in `keys`, found through a table of the columns.
-  Adjacency rows(const std::vector<Key>& keys, const Coord3& origin, const double side, const double reach) const
+  // box, in the tree's order. One tree query per group took 0.44-0.51 s on bunny00 at depth 7 (one thread); the rows
+  // are built from the triangles' side instead, each triangle tested against the groups of the grid columns (x, y) its
+  // box can reach, then exactly as the tree's leaves test it, unless those columns are many for the groups and the
+  // triangles (long thin triangles across the grid): then by the tree queries.
+  Adjacency rows(const std::vector<Key>& keys, const Coord3& origin, const double side, const double reach)
   {
-    const auto column = [](const std::int64_t x, const std::int64_t y) { return (std::uint64_t(x) << 32) | std::uint64_t(y); };
-    Packed_key_index columns;
-    for(std::size_t g = 0; g < keys.size(); ++g)
+    Key top{0, 0, 0}; // the largest key per coordinate
+    for(const Key& k : keys)
+      for(std::size_t d = 0; d < 3; ++d)
+        top[d] = (std::max)(top[d], k[d]);
+    if(top[0] >= (std::int64_t(1) << 31) || top[1] >= (std::int64_t(1) << 32))
+      throw std::length_error("the smoothing's grid of boundary vertices is more than 2^31 cubes wide");
+    // The cubes k (per coordinate) whose boxes can meet [a, b]: (a - reach) / side - 1 <= k <= (b + reach) / side,
+    // taken a millionth of a cube wider, far more than the rounding, and clipped to the keys' range (in doubles first,
+    // so that a triangle far from every group converts no out-of-range double).
+    const auto reached = [&](const Bbox_3& b) {
+      std::array<Key, 2> r;
+      for(int d = 0; d < 3; ++d)
+      {
+        const double last = double(top[std::size_t(d)]);
+        r[0][std::size_t(d)] = std::int64_t(
+          (std::min)((std::max)(std::ceil((b.min(d) - origin[d] - reach) / side - 1 - 1e-6), 0.), last + 1));
+        r[1][std::size_t(d)] = std::int64_t(
+          (std::min)((std::max)(std::floor((b.max(d) - origin[d] + reach) / side + 1e-6), -1.), last));
+      }
+      return r;
+    };
+    const std::vector<std::size_t> order = m_input.tree_order();
+    std::size_t columns_reached = 0;
+    for(const std::size_t t : order)
     {
-      if(keys[g][0] >= (std::int64_t(1) << 31) || keys[g][1] >= (std::int64_t(1) << 32))
-        throw std::length_error("the smoothing's grid of boundary vertices is more than 2^31 cubes wide");
+      const std::array<Key, 2> r = reached(m_input.bbox_of(t));
+      if(r[0][0] <= r[1][0] && r[0][1] <= r[1][1])
+        columns_reached += std::size_t(r[1][0] - r[0][0] + 1) * std::size_t(r[1][1] - r[0][1] + 1);
+    }
+    m_rows_by_tree_queries = columns_reached > columns_per_item * (keys.size() + order.size());
+    if(m_rows_by_tree_queries)
+      return rows_from_tree_queries();
+
+    const auto column = [](const std::int64_t x, const std::int64_t y) {
+      return (std::uint64_t(x) << 32) | std::uint64_t(y);
+    };
+    Packed_key_index columns; // the first group of each column
+    for(std::size_t g = 0; g < keys.size(); ++g)
       if(g == 0 || keys[g][0] != keys[g - 1][0] || keys[g][1] != keys[g - 1][1])
         columns.insert(column(keys[g][0], keys[g][1]), Adjacency::checked(g));
-    }
-    const std::vector<std::size_t> order = m_input.tree_order();
     const std::vector<std::array<std::uint32_t, 2> > pairs = parallel_gather<std::array<std::uint32_t, 2> >(
       order.size(), [&](std::size_t first, std::size_t last, std::vector<std::array<std::uint32_t, 2> >& out) {
         for(std::size_t k = first; k < last; ++k)
         {
           const std::size_t t = order[k];
           const Bbox_3 b = m_input.bbox_of(t);
-          Key lo, hi;
-          for(int d = 0; d < 3; ++d)
-          {
-            lo[std::size_t(d)] = std::int64_t(std::ceil((b.min(d) - origin[d] - reach) / side - 1 - 1e-6));
-            hi[std::size_t(d)] = std::int64_t(std::floor((b.max(d) - origin[d] + reach) / side + 1e-6));
-          }
-          for(std::int64_t x = (std::max)(lo[0], std::int64_t(0)); x <= hi[0]; ++x)
-            for(std::int64_t y = (std::max)(lo[1], std::int64_t(0)); y <= hi[1]; ++y)
+          const std::array<Key, 2> r = reached(b);
+          for(std::int64_t x = r[0][0]; x <= r[1][0]; ++x)
+            for(std::int64_t y = r[0][1]; y <= r[1][1]; ++y)
             {
               const std::uint32_t* start = columns.find(column(x, y));
               for(std::size_t g = start ? *start : keys.size();
-                  g < keys.size() && keys[g][0] == x && keys[g][1] == y && keys[g][2] <= hi[2]; ++g)
-                if(keys[g][2] >= lo[2] && do_overlap(m_boxes[g], b) && m_input.meets(m_boxes[g], t))
+                  g < keys.size() && keys[g][0] == x && keys[g][1] == y && keys[g][2] <= r[1][2]; ++g)
+                if(keys[g][2] >= r[0][2] && do_overlap(m_boxes[g], b) && m_input.meets(m_boxes[g], t))
                   out.push_back({std::uint32_t(g), Adjacency::checked(t)});
             }
         }
@@ -334,6 +373,24 @@ class Near_input_triangles
       for(const auto& p : pairs)
         add(p[0], p[1]);
     });
+  }
+
+  Adjacency rows_from_tree_queries() const
+  {
+    std::vector<std::size_t> counts(m_boxes.size());
+    Adjacency result;
+    result.items = parallel_gather<Adjacency::Item>(
+      m_boxes.size(), [&](std::size_t first, std::size_t last, std::vector<Adjacency::Item>& out) {
+        for(std::size_t g = first; g < last; ++g)
+        {
+          const std::size_t before = out.size();
+          m_input.triangles_meeting(m_boxes[g], [&out](const std::size_t t) { out.push_back(Adjacency::checked(t)); });
+          counts[g] = out.size() - before;
+        }
+      });
+    result.offsets.assign(m_boxes.size() + 1, 0);
+    std::partial_sum(counts.begin(), counts.end(), result.offsets.begin() + 1);
+    return result;
   }
 
   // whether the ball around p of radius r lies in the box of vertex i's group, with a margin for the rounding of r
@@ -399,7 +456,10 @@ public:
     }
     m_rows = rows(keys, origin, side, reach);
   }
+
   const Input_surface<Kernel>& input() const { return m_input; }
+  // whether the rows were built by one tree query per group
+  bool built_by_tree_queries() const { return m_rows_by_tree_queries; }
   std::size_t number_of_groups() const { return m_boxes.size(); }
   const Bbox_3& box(const std::size_t g) const { return m_boxes[g]; }
   const Adjacency::Item* row_begin(const std::size_t g) const { return m_rows.begin(g); }
