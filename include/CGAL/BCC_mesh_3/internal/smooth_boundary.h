@@ -110,8 +110,8 @@ constexpr double angle_tie_deg = 1e-4;
 constexpr double near_input_reach = 0.25;
 // The rows of Near_input_triangles are built from the triangles' side unless their boxes reach more grid columns than
 // this many per group and triangle. A column's probe took about 0.1 microsecond, a tree query per group 3 (bunny00,
-// depth 6: 0.78M probes for 27k groups and 75k triangles, 7.6 per item; 7.0 to 8.8 on the public meshes at depths 6
-// and 7).
+// depth 6: 0.78M probes for 27k groups and 75k triangles, 7.6 per item; at most 7.0 to 8.8 on the public meshes at
+// depths 6 and 7, counted before the probes were clipped to the keys' range).
 constexpr std::size_t columns_per_item = 16;
 // A coordinate of the gradient of a star's smallest angle below this many degrees per mean boundary edge length
 // counts as 0: about 1% of the rates of a star's angles, which are tens of degrees per edge length.
