@@ -464,6 +464,49 @@ TEST(BCC_smoothing, near_input_triangles_rows_are_the_triangles_meeting_their_bo
     check_near_input_rows(slivers);
 }
 
+// The input's triangles are sorted by the Morton code of their centroids, then lexicographically: the order, and so
+// the rounding of every closest-point query, must not depend on how the input lists its triangles or their corners.
+// Clusters of distinct triangles whose centroids share a cell of the 2^21 grid make the codes tie; duplicates too.
+TEST(BCC_smoothing, input_triangles_are_ordered_whatever_the_input_order)
+{
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<std::array<BI::Coord3, 3> > triangles;
+  for(int k = 0; k < 200; ++k)
+  {
+    const BI::Coord3 a = {u(rng), u(rng), u(rng)};
+    for(int j = 0; j < 4; ++j) // centroids within 1e-9 of a's: the same cell
+    {
+      std::array<BI::Coord3, 3> t = {a, a, a};
+      t[0][0] += 1e-9 * j;
+      t[1][1] += 1e-9 * (3 - j);
+      t[2][2] += 1e-9;
+      triangles.push_back(t);
+    }
+  }
+  triangles.push_back(triangles[5]);
+  triangles.push_back({BI::Coord3{0, 0, 0}, BI::Coord3{1, 1, 1}, BI::Coord3{1, 0, 1}}); // the box's corners
+  const auto sorted = [](std::vector<std::array<BI::Coord3, 3> > list) {
+    for(auto& t : list)
+      std::sort(t.begin(), t.end()); // as Input_surface does first
+    BI::Input_surface<K>::sort_by_morton_code(list);
+    return list;
+  };
+  const std::vector<std::array<BI::Coord3, 3> > expected = sorted(triangles);
+  std::vector<std::array<BI::Coord3, 3> > corners_sorted = triangles;
+  for(auto& t : corners_sorted)
+    std::sort(t.begin(), t.end());
+  EXPECT_TRUE(std::is_permutation(expected.begin(), expected.end(), corners_sorted.begin(), corners_sorted.end()));
+  for(int round = 0; round < 5; ++round)
+  {
+    std::vector<std::array<BI::Coord3, 3> > listed = triangles;
+    std::shuffle(listed.begin(), listed.end(), rng);
+    for(auto& t : listed)
+      std::shuffle(t.begin(), t.end(), rng);
+    EXPECT_EQ(sorted(listed), expected) << "round " << round;
+  }
+}
+
 TEST(BCC_smoothing, corner_tree_reaches_the_corners_of_a_large_triangle_below_the_query)
 {
   const double h = std::sqrt(3.), c = h / 3;

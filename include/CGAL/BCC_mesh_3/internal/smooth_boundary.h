@@ -150,14 +150,16 @@ class Input_surface
   std::vector<Coord3> m_vertices;
 
 public:
-  // The triangles are sorted (corners, then the list, then stably by the Morton code of their centroids): the queries'
-  // rounding then does not depend on how the input lists its faces and their corners, and the triangles near each
-  // other lie near each other in memory, which the rows of Near_input_triangles read.
+  // The triangles are sorted (corners, then the list by the Morton code of their centroids, then lexicographically):
+  // the queries' rounding then does not depend on how the input lists its faces and their corners, and the triangles
+  // near each other lie near each other in memory, which the rows of Near_input_triangles read. The tree builds its
+  // k-d tree of hints lazily, at the first query without a hint: the smoothing's queries come with hints but for
+  // vertices farther than near_input_reach from every input triangle, which few meshes have (bunny00: none at depth
+  // 5, 53 at depth 7; 0.02-0.03 s saved when there are none).
   explicit Input_surface(std::vector<std::array<Coord3, 3> > triangles)
   {
     for(auto& t : triangles)
       std::sort(t.begin(), t.end());
-    std::sort(triangles.begin(), triangles.end());
     sort_by_morton_code(triangles);
     reserve_in_huge_pages(m_triangles, triangles.size());
     reserve_in_huge_pages(m_vertices, 3 * triangles.size());
@@ -171,10 +173,11 @@ public:
     std::sort(m_vertices.begin(), m_vertices.end());
     m_vertices.erase(std::unique(m_vertices.begin(), m_vertices.end()), m_vertices.end());
     m_tree.insert(m_triangles.begin(), m_triangles.end());
-    m_tree.accelerate_distance_queries();
   }
 
-  // Stably sorts `triangles` by the Morton code of their centroids on a 2^21 grid over their box.
+  // Sorts `triangles` by the Morton code of their centroids on a 2^21 grid over their box, equal codes
+  // lexicographically: one sort of keys, where a lexicographic sort of the triangles and a stable one by code took
+  // twice as long.
   static void sort_by_morton_code(std::vector<std::array<Coord3, 3> >& triangles)
   {
     if(triangles.empty())
@@ -208,7 +211,12 @@ public:
       }
       keyed[i] = {code, i};
     }
-    std::sort(keyed.begin(), keyed.end()); // the index breaks ties: the sort is stable
+    // equal triangles are interchangeable: the index only makes the order total
+    std::sort(keyed.begin(), keyed.end(), [&triangles](const auto& a, const auto& b) {
+      return a.first != b.first ? a.first < b.first
+                                : triangles[a.second] != triangles[b.second] ? triangles[a.second] < triangles[b.second]
+                                                                             : a.second < b.second;
+    });
     std::vector<std::array<Coord3, 3> > sorted;
     sorted.reserve(triangles.size());
     for(const auto& k : keyed)
