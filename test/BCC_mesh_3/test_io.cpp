@@ -6,6 +6,7 @@
 //   (c) an invalid soup is refused and nothing is written.
 
 #include <CGAL/make_bcc_mesh_3.h>
+#include <CGAL/BCC_mesh_3/IO/read_polygon_soup.h>
 #include <CGAL/BCC_mesh_3/IO/write_tetrahedron_soup.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -341,4 +342,63 @@ TEST(Soup_io, a_triangle_of_three_tetrahedra_writes_nothing)
   std::ostringstream two;
   ASSERT_TRUE(BCC::IO::write_medit(two, soup));
   check_medit(soup, two.str());
+}
+
+// The readers' lines: tokens split at blanks (space, tab, CR, FF, VT), '#' comments dropped when asked, empty lines
+// skipped but counted, and the tokens views into the text; control bytes fail with their line.
+TEST(Soup_reader, text_lines_split_tokens_and_count_lines)
+{
+  namespace RD = BCC::IO::read_detail;
+  const std::string text = "# header comment\r\nOFF\t# kind\r\n\r\n  4 4\f0 \v\n1.5e2 -0 x#y z\n#\nlast";
+  const RD::Text_lines lines(text, true, "OFF");
+  const std::vector<std::vector<std::string> > expected = {{"OFF"}, {"4", "4", "0"}, {"1.5e2", "-0", "x"}, {"last"}};
+  ASSERT_EQ(lines.size(), expected.size());
+  EXPECT_EQ(lines.numbers, (std::vector<std::size_t>{2, 4, 5, 7}));
+  for(std::size_t l = 0; l < lines.size(); ++l)
+  {
+    const RD::Text_lines::Line t = lines[l];
+    ASSERT_EQ(t.size(), expected[l].size()) << "line " << l;
+    for(std::size_t k = 0; k < t.size(); ++k)
+    {
+      EXPECT_EQ(std::string(t[k]), expected[l][k]);
+      EXPECT_TRUE(t[k].data() >= text.data() && t[k].data() + t[k].size() <= text.data() + text.size());
+    }
+  }
+  const RD::Text_lines kept(text, false, "STL"); // '#' is a token character then
+  ASSERT_EQ(kept.size(), 6u);
+  EXPECT_EQ(std::string(kept[3][2]), "x#y");
+  try
+  {
+    RD::Text_lines("OFF\n1 2\x01\n", true, "OFF");
+    ADD_FAILURE() << "a control byte was accepted";
+  }
+  catch(const RD::Failure& f)
+  {
+    EXPECT_EQ(f.problem, "line 2: binary data (byte 1): not a text OFF file");
+  }
+}
+
+// A number that does not parse names its line, found from the lines' numbers (comments and empty lines count).
+TEST(Soup_reader, off_errors_name_the_line)
+{
+  namespace RD = BCC::IO::read_detail;
+  const auto problem = [](const std::string& text) {
+    std::vector<Point> points;
+    std::vector<std::vector<std::size_t> > polygons;
+    try
+    {
+      RD::read_off(text, points, polygons);
+    }
+    catch(const RD::Failure& f)
+    {
+      return f.problem;
+    }
+    return std::string("read");
+  };
+  const std::string head = "OFF\n# c\n4 1 0\n0 0 0\n\n1 0 0\n";
+  EXPECT_EQ(problem(head + "0 1 q\n0 0 1\n3 0 1 2\n"), "line 7: 'q' is not a number");
+  EXPECT_EQ(problem(head + "0 1 0\n0 0 1\n3 0 1 7\n"), "line 9: face 0 uses vertex 7 but there are 4 vertices");
+  EXPECT_EQ(problem(head + "0 1 0\n0 0 1\n3 0 1 2 x\n"), "line 9: 'x' is not a number");
+  EXPECT_EQ(problem(head + "0 1 1e300\n0 0 1\n3 0 1 2\n"), "line 7: coordinate 1e+300 larger than 1e100 in magnitude");
+  EXPECT_EQ(problem(head + "0 1 0\n0 0 1\n3 0 1 2\n"), "read");
 }

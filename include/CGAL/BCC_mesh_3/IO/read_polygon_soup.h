@@ -26,6 +26,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <system_error>
 #include <vector>
 
@@ -63,6 +64,17 @@ struct Failure
 
 inline std::string at_line(std::size_t line) { return "line " + std::to_string(line) + ": "; }
 
+// Where a problem of a text line is, "line <n>: " once written: the string is made for a message only, not for every
+// line read.
+struct At_line
+{
+  std::size_t line;
+};
+inline std::string operator+(const At_line& w, const std::string& s) { return at_line(w.line) + s; }
+inline std::string operator+(const At_line& w, const char* s) { return at_line(w.line) + s; }
+inline std::string where_text(const At_line& w) { return at_line(w.line); }
+inline const std::string& where_text(const std::string& w) { return w; }
+
 inline std::string number_text(double x)
 {
   std::ostringstream os;
@@ -70,81 +82,102 @@ inline std::string number_text(double x)
   return os.str();
 }
 
-inline double checked_coordinate(double x, const std::string& where)
+// `where`: an At_line or the text that starts a message
+template <class Where>
+double checked_coordinate(double x, const Where& where)
 {
   if(!std::isfinite(x))
-    fail(where + "non-finite coordinate");
+    fail(where_text(where) + "non-finite coordinate");
   if(std::abs(x) > max_coordinate_magnitude)
-    fail(where + "coordinate " + number_text(x) + " larger than 1e100 in magnitude");
+    fail(where_text(where) + "coordinate " + number_text(x) + " larger than 1e100 in magnitude");
   return x;
 }
 
-inline double parse_coordinate(const std::string& token, const std::string& where)
+template <class Where>
+double parse_coordinate(std::string_view token, const Where& where)
 {
   double x = 0;
   const char* end = token.data() + token.size();
   const auto r = std::from_chars(token.data(), end, x);
   if(r.ec == std::errc::result_out_of_range)
-    fail(where + "coordinate '" + token + "' out of the range of double");
+    fail(where_text(where) + "coordinate '" + std::string(token) + "' out of the range of double");
   if(r.ec != std::errc() || r.ptr != end)
-    fail(where + "'" + token + "' is not a number");
+    fail(where_text(where) + "'" + std::string(token) + "' is not a number");
   return checked_coordinate(x, where);
 }
 
-inline std::uint64_t parse_count(const std::string& token, const std::string& where, const char* what)
+// a whole token as a number of type T, else a failure naming `what`
+template <class T, class Where>
+T parse_whole(std::string_view token, const Where& where, const char* what)
 {
-  std::uint64_t n = 0;
+  T n = 0;
   const char* end = token.data() + token.size();
   const auto r = std::from_chars(token.data(), end, n);
   if(r.ec != std::errc() || r.ptr != end)
-    fail(where + "'" + token + "' is not a valid " + what);
+    fail(where_text(where) + "'" + std::string(token) + "' is not a valid " + what);
   return n;
 }
 
-inline long long parse_integer(const std::string& token, const std::string& where, const char* what)
+template <class Where>
+std::uint64_t parse_count(std::string_view token, const Where& where, const char* what)
 {
-  long long n = 0;
-  const char* end = token.data() + token.size();
-  const auto r = std::from_chars(token.data(), end, n);
-  if(r.ec != std::errc() || r.ptr != end)
-    fail(where + "'" + token + "' is not a valid " + what);
-  return n;
+  return parse_whole<std::uint64_t>(token, where, what);
 }
 
-// The text of a file split into lines (LF or CRLF), comments from '#' removed when `hash_comments`.
+template <class Where>
+long long parse_integer(std::string_view token, const Where& where, const char* what)
+{
+  return parse_whole<long long>(token, where, what);
+}
+
+// The text of a file split into lines (LF or CRLF), comments from '#' removed when `hash_comments`; the lines that
+// hold tokens, each token a view into the text (which must outlive them), all of them in one array: a vector of
+// strings per line made three fifths of reading bunny00.off.
 // Bytes that no text file holds (NUL and other control characters) are rejected.
-struct Text_lines
+class Text_lines
 {
-  std::vector<std::vector<std::string> > tokens; // per line
-  std::vector<std::size_t> numbers;              // the line number of each entry (empty lines skipped)
+  std::vector<std::string_view> m_tokens; // line after line
+  std::vector<std::size_t> m_first;       // the index of each line's first token, then the number of tokens
 
-  Text_lines(const std::string& text, bool hash_comments, const char* format)
+public:
+  std::vector<std::size_t> numbers; // the line number of each entry (empty lines skipped)
+
+  // the tokens of a line
+  struct Line
   {
-    std::size_t line = 1;
-    std::vector<std::string> current;
-    std::string token;
-    bool in_comment = false;
-    const auto end_token = [&] {
-      if(!token.empty())
-        current.push_back(std::move(token));
-      token.clear();
+    const std::string_view* first;
+    std::size_t count;
+    std::size_t size() const { return count; }
+    const std::string_view& operator[](std::size_t i) const { return first[i]; }
+    const std::string_view* begin() const { return first; }
+    const std::string_view* end() const { return first + count; }
+  };
+
+  Text_lines(std::string_view text, bool hash_comments, const char* format)
+  {
+    std::size_t line = 1, start = 0, line_first = 0;
+    bool in_token = false, in_comment = false;
+    const auto end_token = [&](const std::size_t at) {
+      if(in_token)
+        m_tokens.emplace_back(text.data() + start, at - start);
+      in_token = false;
     };
-    const auto end_line = [&] {
-      end_token();
-      if(!current.empty())
+    const auto end_line = [&](const std::size_t at) {
+      end_token(at);
+      if(m_tokens.size() > line_first)
       {
-        tokens.push_back(std::move(current));
+        m_first.push_back(line_first);
         numbers.push_back(line);
       }
-      current.clear();
+      line_first = m_tokens.size();
       in_comment = false;
     };
-    for(const char ch : text)
+    for(std::size_t i = 0; i < text.size(); ++i)
     {
-      const unsigned char c = static_cast<unsigned char>(ch);
+      const unsigned char c = static_cast<unsigned char>(text[i]);
       if(c == '\n')
       {
-        end_line();
+        end_line(i);
         ++line;
         continue;
       }
@@ -154,16 +187,24 @@ struct Text_lines
         continue;
       if(hash_comments && c == '#')
       {
-        end_token();
+        end_token(i);
         in_comment = true;
       }
       else if(c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v')
-        end_token();
-      else
-        token.push_back(ch);
+        end_token(i);
+      else if(!in_token)
+      {
+        in_token = true;
+        start = i;
+      }
     }
-    end_line();
+    end_line(text.size());
+    m_first.push_back(m_tokens.size());
   }
+
+  std::size_t size() const { return numbers.size(); }
+  bool empty() const { return numbers.empty(); }
+  Line operator[](const std::size_t l) const { return {m_tokens.data() + m_first[l], m_first[l + 1] - m_first[l]}; }
 };
 
 template <class Point>
@@ -184,11 +225,11 @@ template <class Point>
 void read_off(const std::string& text, std::vector<Point>& points, std::vector<std::vector<std::size_t> >& polygons)
 {
   const Text_lines lines(text, true, "OFF");
-  if(lines.tokens.empty())
+  if(lines.empty())
     fail("empty file");
   std::size_t l = 0;
-  std::vector<std::string> header = lines.tokens[0];
-  const std::string keyword = header[0];
+  std::vector<std::string_view> header(lines[0].begin(), lines[0].end());
+  const std::string keyword(header[0]);
   // OFF, with optional prefixes C (colours), N (normals), ST (texture), 4 (homogeneous) we do not support.
   std::string core = keyword;
   bool texture = false, colours = false, normals = false;
@@ -205,12 +246,12 @@ void read_off(const std::string& text, std::vector<Point>& points, std::vector<s
   ++l;
   if(header.empty())
   {
-    if(l == lines.tokens.size())
+    if(l == lines.size())
       fail("truncated: no vertex, face and edge counts");
-    header = lines.tokens[l];
+    header.assign(lines[l].begin(), lines[l].end());
     ++l;
   }
-  const std::string where = at_line(lines.numbers[l - 1]);
+  const At_line where{lines.numbers[l - 1]};
   if(header.size() < 2)
     fail(where + "expected the vertex, face and edge counts");
   const std::uint64_t nv = parse_count(header[0], where, "vertex count");
@@ -218,16 +259,16 @@ void read_off(const std::string& text, std::vector<Point>& points, std::vector<s
   // every vertex takes at least 6 bytes ("0 0 0\n"), every face 8 ("3 0 1 2\n")
   check_count(nv, 6, text.size(), "vertices");
   check_count(nf, 8, text.size(), "faces");
-  if(lines.tokens.size() - l < nv + nf)
+  if(lines.size() - l < nv + nf)
     fail("truncated: the header announces " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
-         " faces, the file has " + std::to_string(lines.tokens.size() - l) + " data lines");
+         " faces, the file has " + std::to_string(lines.size() - l) + " data lines");
   const std::size_t first = points.size();
   points.reserve(first + nv);
   const std::size_t extra = (normals ? 3 : 0) + (texture ? 2 : 0);
   for(std::uint64_t i = 0; i < nv; ++i, ++l)
   {
-    const std::vector<std::string>& t = lines.tokens[l];
-    const std::string w = at_line(lines.numbers[l]);
+    const Text_lines::Line t = lines[l];
+    const At_line w{lines.numbers[l]};
     if(t.size() < 3 + extra)
       fail(w + "vertex " + std::to_string(i) + " has " + std::to_string(t.size()) + " numbers, expected at least " +
            std::to_string(3 + extra));
@@ -241,8 +282,8 @@ void read_off(const std::string& text, std::vector<Point>& points, std::vector<s
   polygons.reserve(polygons.size() + nf);
   for(std::uint64_t f = 0; f < nf; ++f, ++l)
   {
-    const std::vector<std::string>& t = lines.tokens[l];
-    const std::string w = at_line(lines.numbers[l]);
+    const Text_lines::Line t = lines[l];
+    const At_line w{lines.numbers[l]};
     const std::uint64_t n = parse_count(t[0], w, "face size");
     if(n < 3)
       fail(w + "face " + std::to_string(f) + " has " + std::to_string(n) + " vertices (at least 3 needed)");
@@ -255,7 +296,7 @@ void read_off(const std::string& text, std::vector<Point>& points, std::vector<s
     {
       const long long v = parse_integer(t[std::size_t(k)], w, "vertex index");
       if(v < 0 || std::uint64_t(v) >= nv)
-        fail(w + "face " + std::to_string(f) + " uses vertex " + t[std::size_t(k)] + " but there are " +
+        fail(w + "face " + std::to_string(f) + " uses vertex " + std::string(t[std::size_t(k)]) + " but there are " +
              std::to_string(nv) + " vertices");
       poly.push_back(first + std::size_t(v));
     }
@@ -263,7 +304,7 @@ void read_off(const std::string& text, std::vector<Point>& points, std::vector<s
       parse_coordinate(t[k], w); // a face colour
     polygons.push_back(std::move(poly));
   }
-  if(l != lines.tokens.size())
+  if(l != lines.size())
     fail(at_line(lines.numbers[l]) + "unexpected data after the last face");
 }
 
@@ -272,10 +313,10 @@ void read_obj(const std::string& text, std::vector<Point>& points, std::vector<s
 {
   const Text_lines lines(text, true, "OBJ");
   const std::size_t first = points.size();
-  for(std::size_t l = 0; l < lines.tokens.size(); ++l)
+  for(std::size_t l = 0; l < lines.size(); ++l)
   {
-    const std::vector<std::string>& t = lines.tokens[l];
-    const std::string w = at_line(lines.numbers[l]);
+    const Text_lines::Line t = lines[l];
+    const At_line w{lines.numbers[l]};
     if(t[0] == "v")
     {
       if(t.size() != 4 && t.size() != 5 && t.size() != 7)
@@ -293,11 +334,11 @@ void read_obj(const std::string& text, std::vector<Point>& points, std::vector<s
       for(std::size_t k = 1; k < t.size(); ++k)
       {
         // v, v/vt, v//vn or v/vt/vn: only v matters; negative v counts back from the last vertex read
-        const std::string v = t[k].substr(0, t[k].find('/'));
+        const std::string_view v = t[k].substr(0, t[k].find('/'));
         const long long i = parse_integer(v, w, "vertex index");
         const long long absolute = i < 0 ? count + i : i - 1;
         if(i == 0 || absolute < 0 || absolute >= count)
-          fail(w + "face uses vertex " + v + " but " + std::to_string(count) + " vertices are defined so far");
+          fail(w + "face uses vertex " + std::string(v) + " but " + std::to_string(count) + " vertices are defined so far");
         poly.push_back(first + std::size_t(absolute));
       }
       polygons.push_back(std::move(poly));
@@ -309,7 +350,7 @@ void read_obj(const std::string& text, std::vector<Point>& points, std::vector<s
     }
     else if(t[0] != "o" && t[0] != "g" && t[0] != "s" && t[0] != "usemtl" && t[0] != "mtllib" && t[0] != "l" &&
             t[0] != "p")
-      fail(w + "unknown OBJ statement '" + t[0] + "'");
+      fail(w + "unknown OBJ statement '" + std::string(t[0]) + "'");
   }
   if(points.size() == first)
     fail("no vertices ('v' lines)");
@@ -375,10 +416,10 @@ void read_stl(const std::string& text, std::vector<Point>& points, std::vector<s
   const Text_lines lines(text, false, "STL");
   std::vector<std::size_t> poly;
   bool in_facet = false, ended = false;
-  for(std::size_t l = 0; l < lines.tokens.size(); ++l)
+  for(std::size_t l = 0; l < lines.size(); ++l)
   {
-    const std::vector<std::string>& t = lines.tokens[l];
-    const std::string w = at_line(lines.numbers[l]);
+    const Text_lines::Line t = lines[l];
+    const At_line w{lines.numbers[l]};
     if(ended)
       fail(w + "data after 'endsolid'");
     if(l == 0)
@@ -406,21 +447,21 @@ void read_stl(const std::string& text, std::vector<Point>& points, std::vector<s
     else if(t[0] == "endsolid")
       ended = true;
     else if(t[0] != "outer" && t[0] != "endloop")
-      fail(w + "unknown STL keyword '" + t[0] + "'");
+      fail(w + "unknown STL keyword '" + std::string(t[0]) + "'");
   }
   if(!ended)
     fail("truncated: no 'endsolid'");
 }
 
 // PLY scalar types and their sizes.
-inline int ply_type_size(const std::string& type)
+inline int ply_type_size(std::string_view type)
 {
-  static const std::map<std::string, int> sizes = {
+  static const std::map<std::string, int, std::less<> > sizes = {
     {"char", 1}, {"uchar", 1}, {"int8", 1}, {"uint8", 1}, {"short", 2}, {"ushort", 2}, {"int16", 2}, {"uint16", 2},
     {"int", 4}, {"uint", 4}, {"int32", 4}, {"uint32", 4}, {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
   const auto it = sizes.find(type);
   if(it == sizes.end())
-    fail("unknown PLY property type '" + type + "'");
+    fail("unknown PLY property type '" + std::string(type) + "'");
   return it->second;
 }
 
@@ -442,22 +483,25 @@ class Ply_reader
   const std::string& m_text;
   std::size_t m_pos;
   int m_format; // 0 ascii, 1 little endian, 2 big endian
-  std::vector<std::string> m_line;
+  std::vector<std::string_view> m_line; // views into m_text
   std::size_t m_token = 0;
   std::size_t m_line_number;
 
-  std::string next_token()
+  std::string_view next_token()
   {
     while(m_token == m_line.size())
     {
       if(m_pos >= m_text.size())
         fail("truncated: the data ends before all elements announced in the header");
       const std::size_t end = m_text.find('\n', m_pos);
-      const std::string line = m_text.substr(m_pos, end == std::string::npos ? std::string::npos : end - m_pos);
+      const std::string_view line =
+        std::string_view(m_text).substr(m_pos, end == std::string::npos ? std::string::npos : end - m_pos);
       m_pos = end == std::string::npos ? m_text.size() : end + 1;
       ++m_line_number;
       const Text_lines parsed(line, false, "PLY");
-      m_line = parsed.tokens.empty() ? std::vector<std::string>() : parsed.tokens[0];
+      m_line.clear();
+      if(!parsed.empty())
+        m_line.assign(parsed[0].begin(), parsed[0].end());
       m_token = 0;
     }
     return m_line[m_token++];
@@ -473,7 +517,7 @@ public:
   {
     if(m_format == 0)
     {
-      const std::string t = next_token();
+      const std::string_view t = next_token();
       const std::string w = where();
       return (type == "float" || type == "float32" || type == "double" || type == "float64")
                ? parse_coordinate(t, w) : double(parse_integer(t, w, "integer"));
@@ -503,8 +547,8 @@ public:
     {
       if(m_token != m_line.size())
         fail(where() + "unexpected data after the last element");
-      const Text_lines rest(m_text.substr(m_pos), false, "PLY");
-      if(!rest.tokens.empty())
+      const Text_lines rest(std::string_view(m_text).substr(m_pos), false, "PLY");
+      if(!rest.empty())
         fail("unexpected data after the last element");
     }
     else if(m_pos != m_text.size())
@@ -524,26 +568,26 @@ void read_ply(const std::string& text, std::vector<Point>& points, std::vector<s
     fail("no 'end_header' in the first 100000 bytes");
   std::size_t data = text.find('\n', header_end);
   data = data == std::string::npos ? text.size() : data + 1;
-  const Text_lines header(text.substr(0, data), false, "PLY");
+  const Text_lines header(std::string_view(text).substr(0, data), false, "PLY");
   int format = -1;
   std::vector<Ply_element> elements;
-  for(std::size_t l = 1; l < header.tokens.size(); ++l)
+  for(std::size_t l = 1; l < header.size(); ++l)
   {
-    const std::vector<std::string>& t = header.tokens[l];
-    const std::string w = at_line(header.numbers[l]);
+    const Text_lines::Line t = header[l];
+    const At_line w{header.numbers[l]};
     if(t[0] == "format")
     {
       if(t.size() != 3 || t[2] != "1.0")
         fail(w + "unsupported format line");
       format = t[1] == "ascii" ? 0 : t[1] == "binary_little_endian" ? 1 : t[1] == "binary_big_endian" ? 2 : -1;
       if(format < 0)
-        fail(w + "unknown format '" + t[1] + "'");
+        fail(w + "unknown format '" + std::string(t[1]) + "'");
     }
     else if(t[0] == "element")
     {
       if(t.size() != 3)
         fail(w + "an element needs a name and a count");
-      elements.push_back({t[1], parse_count(t[2], w, "element count"), {}});
+      elements.push_back({std::string(t[1]), parse_count(t[2], w, "element count"), {}});
     }
     else if(t[0] == "property")
     {
@@ -553,18 +597,18 @@ void read_ply(const std::string& text, std::vector<Point>& points, std::vector<s
       {
         ply_type_size(t[2]);
         ply_type_size(t[3]);
-        elements.back().properties.push_back({t[4], t[3], t[2]});
+        elements.back().properties.push_back({std::string(t[4]), std::string(t[3]), std::string(t[2])});
       }
       else if(t.size() == 3)
       {
         ply_type_size(t[1]);
-        elements.back().properties.push_back({t[2], t[1], ""});
+        elements.back().properties.push_back({std::string(t[2]), std::string(t[1]), ""});
       }
       else
         fail(w + "malformed property line");
     }
     else if(t[0] != "comment" && t[0] != "obj_info" && t[0] != "end_header")
-      fail(w + "unknown PLY header keyword '" + t[0] + "'");
+      fail(w + "unknown PLY header keyword '" + std::string(t[0]) + "'");
   }
   if(format < 0)
     fail("no format line in the header");
