@@ -152,10 +152,11 @@ class Input_surface
 public:
   // The triangles are sorted (corners, then the list by the Morton code of their centroids, then lexicographically):
   // the queries' rounding then does not depend on how the input lists its faces and their corners, and the triangles
-  // near each other lie near each other in memory, which the rows of Near_input_triangles read. The tree builds its
-  // k-d tree of hints lazily, at the first query without a hint: the smoothing's queries come with hints but for
-  // vertices farther than near_input_reach from every input triangle, which few meshes have (bunny00: none at depth
-  // 5, 53 at depth 7; 0.02-0.03 s saved when there are none).
+  // near each other lie near each other in memory, which the rows of Near_input_triangles read. The tree has no k-d
+  // tree of hints: the smoothing's queries come with hints but for the vertices farther than near_input_reach from
+  // every input triangle (bunny00: none at depth 5, 1 at depth 6, 53 at depth 7), which start from the tree's first
+  // triangle instead. Building it cost 0.02-0.03 s, and built for a single query, at the smoothing's peak, it added
+  // 7 MB to bunny00's at depth 6.
   explicit Input_surface(std::vector<std::array<Coord3, 3> > triangles)
   {
     for(auto& t : triangles)
@@ -173,6 +174,7 @@ public:
     std::sort(m_vertices.begin(), m_vertices.end());
     m_vertices.erase(std::unique(m_vertices.begin(), m_vertices.end()), m_vertices.end());
     m_tree.insert(m_triangles.begin(), m_triangles.end());
+    m_tree.do_not_accelerate_distance_queries();
   }
 
   // Sorts `triangles` by the Morton code of their centroids on a 2^21 grid over their box, equal codes
