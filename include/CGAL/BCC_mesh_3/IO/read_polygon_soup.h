@@ -62,18 +62,17 @@ struct Failure
 
 [[noreturn]] inline void fail(const std::string& problem) { throw Failure{problem}; }
 
-inline std::string at_line(std::size_t line) { return "line " + std::to_string(line) + ": "; }
-
-// Where a problem of a text line is, "line <n>: " once written: the string is made for a message only, not for every
-// line read.
-struct At_line
+// Where a problem is, "line <n>: " (or byte, or triangle) once written: the string is made for a message only, not
+// for every line or value read.
+struct Position
 {
-  std::size_t line;
+  std::size_t n;
+  const char* unit = "line";
 };
-inline std::string operator+(const At_line& w, const std::string& s) { return at_line(w.line) + s; }
-inline std::string operator+(const At_line& w, const char* s) { return at_line(w.line) + s; }
-inline std::string where_text(const At_line& w) { return at_line(w.line); }
-inline const std::string& where_text(const std::string& w) { return w; }
+inline std::string where_text(const Position& p) { return std::string(p.unit) + " " + std::to_string(p.n) + ": "; }
+inline std::string operator+(const Position& p, const std::string& s) { return where_text(p) + s; }
+inline std::string operator+(const Position& p, const char* s) { return where_text(p) + s; }
+inline std::string at_line(std::size_t line) { return where_text(Position{line}); }
 
 inline std::string number_text(double x)
 {
@@ -82,50 +81,45 @@ inline std::string number_text(double x)
   return os.str();
 }
 
-// `where`: an At_line or the text that starts a message
-template <class Where>
-double checked_coordinate(double x, const Where& where)
+inline double checked_coordinate(double x, const Position& where)
 {
   if(!std::isfinite(x))
-    fail(where_text(where) + "non-finite coordinate");
+    fail(where + "non-finite coordinate");
   if(std::abs(x) > max_coordinate_magnitude)
-    fail(where_text(where) + "coordinate " + number_text(x) + " larger than 1e100 in magnitude");
+    fail(where + "coordinate " + number_text(x) + " larger than 1e100 in magnitude");
   return x;
 }
 
-template <class Where>
-double parse_coordinate(std::string_view token, const Where& where)
+inline double parse_coordinate(std::string_view token, const Position& where)
 {
   double x = 0;
   const char* end = token.data() + token.size();
   const auto r = std::from_chars(token.data(), end, x);
   if(r.ec == std::errc::result_out_of_range)
-    fail(where_text(where) + "coordinate '" + std::string(token) + "' out of the range of double");
+    fail(where + "coordinate '" + std::string(token) + "' out of the range of double");
   if(r.ec != std::errc() || r.ptr != end)
-    fail(where_text(where) + "'" + std::string(token) + "' is not a number");
+    fail(where + "'" + std::string(token) + "' is not a number");
   return checked_coordinate(x, where);
 }
 
 // a whole token as a number of type T, else a failure naming `what`
-template <class T, class Where>
-T parse_whole(std::string_view token, const Where& where, const char* what)
+template <class T>
+T parse_whole(std::string_view token, const Position& where, const char* what)
 {
   T n = 0;
   const char* end = token.data() + token.size();
   const auto r = std::from_chars(token.data(), end, n);
   if(r.ec != std::errc() || r.ptr != end)
-    fail(where_text(where) + "'" + std::string(token) + "' is not a valid " + what);
+    fail(where + "'" + std::string(token) + "' is not a valid " + what);
   return n;
 }
 
-template <class Where>
-std::uint64_t parse_count(std::string_view token, const Where& where, const char* what)
+inline std::uint64_t parse_count(std::string_view token, const Position& where, const char* what)
 {
   return parse_whole<std::uint64_t>(token, where, what);
 }
 
-template <class Where>
-long long parse_integer(std::string_view token, const Where& where, const char* what)
+inline long long parse_integer(std::string_view token, const Position& where, const char* what)
 {
   return parse_whole<long long>(token, where, what);
 }
@@ -251,7 +245,7 @@ void read_off(const std::string& text, std::vector<Point>& points, std::vector<s
     header.assign(lines[l].begin(), lines[l].end());
     ++l;
   }
-  const At_line where{lines.numbers[l - 1]};
+  const Position where{lines.numbers[l - 1]};
   if(header.size() < 2)
     fail(where + "expected the vertex, face and edge counts");
   const std::uint64_t nv = parse_count(header[0], where, "vertex count");
@@ -268,7 +262,7 @@ void read_off(const std::string& text, std::vector<Point>& points, std::vector<s
   for(std::uint64_t i = 0; i < nv; ++i, ++l)
   {
     const Text_lines::Line t = lines[l];
-    const At_line w{lines.numbers[l]};
+    const Position w{lines.numbers[l]};
     if(t.size() < 3 + extra)
       fail(w + "vertex " + std::to_string(i) + " has " + std::to_string(t.size()) + " numbers, expected at least " +
            std::to_string(3 + extra));
@@ -283,7 +277,7 @@ void read_off(const std::string& text, std::vector<Point>& points, std::vector<s
   for(std::uint64_t f = 0; f < nf; ++f, ++l)
   {
     const Text_lines::Line t = lines[l];
-    const At_line w{lines.numbers[l]};
+    const Position w{lines.numbers[l]};
     const std::uint64_t n = parse_count(t[0], w, "face size");
     if(n < 3)
       fail(w + "face " + std::to_string(f) + " has " + std::to_string(n) + " vertices (at least 3 needed)");
@@ -316,7 +310,7 @@ void read_obj(const std::string& text, std::vector<Point>& points, std::vector<s
   for(std::size_t l = 0; l < lines.size(); ++l)
   {
     const Text_lines::Line t = lines[l];
-    const At_line w{lines.numbers[l]};
+    const Position w{lines.numbers[l]};
     if(t[0] == "v")
     {
       if(t.size() != 4 && t.size() != 5 && t.size() != 7)
@@ -401,7 +395,7 @@ void read_stl(const std::string& text, std::vector<Point>& points, std::vector<s
           {
             float x;
             std::memcpy(&x, bytes + 84 + 50 * t + 12 * (v + 1) + 4 * k, 4); // little-endian hosts only
-            c[std::size_t(k)] = checked_coordinate(double(x), "triangle " + std::to_string(t) + ": ");
+            c[std::size_t(k)] = checked_coordinate(double(x), Position{std::size_t(t), "triangle"});
           }
           poly.push_back(merge(c));
         }
@@ -419,7 +413,7 @@ void read_stl(const std::string& text, std::vector<Point>& points, std::vector<s
   for(std::size_t l = 0; l < lines.size(); ++l)
   {
     const Text_lines::Line t = lines[l];
-    const At_line w{lines.numbers[l]};
+    const Position w{lines.numbers[l]};
     if(ended)
       fail(w + "data after 'endsolid'");
     if(l == 0)
@@ -511,14 +505,14 @@ public:
   Ply_reader(const std::string& text, std::size_t pos, int format, std::size_t line_number)
     : m_text(text), m_pos(pos), m_format(format), m_line_number(line_number) {}
 
-  std::string where() const { return m_format == 0 ? at_line(m_line_number) : "byte " + std::to_string(m_pos) + ": "; }
+  Position where() const { return m_format == 0 ? Position{m_line_number} : Position{m_pos, "byte"}; }
 
   double read(const std::string& type)
   {
     if(m_format == 0)
     {
       const std::string_view t = next_token();
-      const std::string w = where();
+      const Position w = where();
       return (type == "float" || type == "float32" || type == "double" || type == "float64")
                ? parse_coordinate(t, w) : double(parse_integer(t, w, "integer"));
     }
@@ -574,7 +568,7 @@ void read_ply(const std::string& text, std::vector<Point>& points, std::vector<s
   for(std::size_t l = 1; l < header.size(); ++l)
   {
     const Text_lines::Line t = header[l];
-    const At_line w{header.numbers[l]};
+    const Position w{header.numbers[l]};
     if(t[0] == "format")
     {
       if(t.size() != 3 || t[2] != "1.0")
@@ -657,13 +651,13 @@ void read_ply(const std::string& text, std::vector<Point>& points, std::vector<s
       {
         if(p.count_type.empty())
         {
-          const std::string w = reader.where();
+          const Position w = reader.where();
           const double x = reader.read(p.type);
           if(is_vertex && (p.name == "x" || p.name == "y" || p.name == "z"))
             c[std::size_t(p.name[0] - 'x')] = checked_coordinate(x, w);
           continue;
         }
-        const std::string w = reader.where();
+        const Position w = reader.where();
         const double n = reader.read(p.count_type);
         if(!(n >= 0) || n > double(available))
           fail(w + "list length " + number_text(n) + " out of range");
@@ -673,7 +667,7 @@ void read_ply(const std::string& text, std::vector<Point>& points, std::vector<s
         std::vector<std::size_t> poly;
         for(std::uint64_t k = 0; k < std::uint64_t(n); ++k)
         {
-          const std::string wk = reader.where();
+          const Position wk = reader.where();
           const double v = reader.read(p.type);
           if(indices)
           {

@@ -179,7 +179,7 @@ public:
 
   // Sorts `triangles` by the Morton code of their centroids on a 2^21 grid over their box, equal codes
   // lexicographically: one sort of keys, where a lexicographic sort of the triangles and a stable one by code took
-  // twice as long.
+  // four times as long.
   static void sort_by_morton_code(std::vector<std::array<Coord3, 3> >& triangles)
   {
     if(triangles.empty())
