@@ -38,6 +38,7 @@
 #include <iostream>
 #include <map>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -649,6 +650,97 @@ TEST(GradedLattice, ParallelTetrahedraAreTheSerialOnes)
     EXPECT_TRUE(one.tets == two.tets) << "tree " << k;
     EXPECT_TRUE(one.tet_classes == two.tet_classes) << "tree " << k;
   }
+}
+
+// The nodes by their definition, one at a time: the leaves' corners in order of first occurrence (leaves in order,
+// corners in bit order), then the leaves' centres, then the centres of the box faces with an edge whose midpoint is a
+// corner (counted in `box_face_centres`).
+std::vector<Int3> nodes_by_definition(const I::Bcc_octree& t, std::size_t& box_face_centres)
+{
+  std::vector<Int3> nodes;
+  std::set<Int3> corners;
+  const std::vector<std::uint32_t> leaves = t.leaves();
+  for(const std::uint32_t c : leaves)
+  {
+    const std::int32_t s = std::int32_t(2 * t.cell_size(t.cells[c].depth));
+    for(int o = 0; o < 8; ++o)
+    {
+      Int3 p;
+      for(int i = 0; i < 3; ++i)
+        p[std::size_t(i)] = std::int32_t(2 * t.cells[c].min[std::size_t(i)]) + (((o >> i) & 1) ? s : 0);
+      if(corners.insert(p).second)
+        nodes.push_back(p);
+    }
+  }
+  for(const std::uint32_t c : leaves)
+  {
+    const std::int32_t h = std::int32_t(t.cell_size(t.cells[c].depth));
+    nodes.push_back({std::int32_t(2 * t.cells[c].min[0]) + h, std::int32_t(2 * t.cells[c].min[1]) + h,
+                     std::int32_t(2 * t.cells[c].min[2]) + h});
+  }
+  const std::int32_t box = std::int32_t(2 * t.finest_per_side());
+  for(const std::uint32_t c : leaves)
+    for(std::size_t axis = 0; axis < 3; ++axis)
+      for(const int side : {0, 1})
+      {
+        const std::int32_t s = std::int32_t(2 * t.cell_size(t.cells[c].depth));
+        Int3 centre = {std::int32_t(2 * t.cells[c].min[0]) + s / 2, std::int32_t(2 * t.cells[c].min[1]) + s / 2,
+                       std::int32_t(2 * t.cells[c].min[2]) + s / 2};
+        centre[axis] += side ? s / 2 : -s / 2;
+        if(centre[axis] != 0 && centre[axis] != box)
+          continue;
+        bool split = false;
+        for(const std::size_t u : {(axis + 1) % 3, (axis + 2) % 3})
+          for(const int sign : {-1, 1})
+          {
+            Int3 m = centre;
+            m[u] += sign * s / 2;
+            split = split || corners.count(m) > 0;
+          }
+        if(split)
+        {
+          nodes.push_back(centre);
+          ++box_face_centres;
+        }
+      }
+  return nodes;
+}
+
+// The corners are numbered by blocks of leaves in parallel: the numbers are those of the definition, on bunny00
+// (many blocks, a face-graded tree) and on random balanced trees (box faces with split edges), on one thread or two.
+TEST(GradedLattice, NodesAreNumberedInOrderOfFirstOccurrence)
+{
+  CGAL::Bbox_3 bbox;
+  const std::vector<Triangle> tris = read_triangles(data_dir() + "/meshes/bunny00.off", bbox);
+  ASSERT_FALSE(tris.empty());
+  std::vector<I::Bcc_octree> trees(1);
+  I::Octree_settings s;
+  s.max_depth = 6;
+  I::build_octree(tris, bbox, s, trees[0]);
+  EXPECT_GT(trees[0].leaves().size(), std::size_t(8 * 1024));
+  std::mt19937 rng(4242);
+  for(int trial = 0; trial < 6; ++trial)
+  {
+    trees.push_back(random_tree(rng, 4 + trial % 2, 30 + 10 * trial));
+    I::balance_octree(trees.back());
+  }
+  std::size_t box_face_centres = 0;
+  for(std::size_t k = 0; k < trees.size(); ++k)
+  {
+    const std::vector<Int3> expected = nodes_by_definition(trees[k], box_face_centres);
+    for(const int threads : {1, 2})
+    {
+      I::Graded_bcc_lattice lattice;
+      I::with_threads(threads, [&] { I::build_graded_bcc_lattice(trees[k], lattice); });
+      EXPECT_TRUE(lattice.int_nodes == expected) << "tree " << k << ", " << threads << " threads";
+      ASSERT_EQ(lattice.nodes.size(), expected.size());
+      const double step = lattice.cube_side / double(2 * lattice.cells_per_side);
+      for(std::size_t v = 0; v < expected.size(); ++v)
+        for(std::size_t i = 0; i < 3; ++i)
+          ASSERT_EQ(lattice.nodes[v][i], lattice.origin[i] + double(expected[v][i]) * step) << "node " << v;
+    }
+  }
+  EXPECT_GT(box_face_centres, 0u);
 }
 
 TEST(GradedLattice, UniformSurfaceOption)

@@ -160,26 +160,78 @@ public:
     m_step = t.cube_side / double(2 * t.finest_per_side()); // exact: a power-of-two division
 
     const std::vector<std::uint32_t> leaves = t.leaves();
-    m_index.reserve(leaves.size() * 3);
+    m_index.reserve(leaves.size() * 2);
     reserve_in_huge_pages(m_lattice.int_nodes, leaves.size() * 3);
-    reserve_in_huge_pages(m_lattice.nodes, leaves.size() * 3);
-    for(std::uint32_t c : leaves) // corners first, then centres: the order of the uniform lattice
-    {
-      const Int3 p = corner(c);
-      const std::int32_t s = size(c);
-      for(int o = 0; o < 8; ++o)
-        add_node({p[0] + ((o & 1) ? s : 0), p[1] + ((o & 2) ? s : 0), p[2] + ((o & 4) ? s : 0)});
-    }
-    for(std::uint32_t c : leaves)
-      add_node(centre(c));
-    for(std::uint32_t c : leaves)
-      for(int axis = 0; axis < 3; ++axis)
-        for(int side = 0; side < 2; ++side)
-          add_box_face_centre(c, axis, side);
+    add_corner_nodes(leaves);
+    add_centre_nodes(leaves);
+    add_box_face_centres(leaves);
+    compute_node_coordinates();
     emit_tetrahedra(leaves);
   }
 
 private:
+  // The corners of blocks of leaves are deduplicated in parallel, each block in its own index, then each block's
+  // distinct corners enter the lattice's index in block order: the nodes come in the order of their first occurrence
+  // among the corners of the leaves in order, as one pass would number them, with a quarter of the serial insertions
+  // (bunny00 at depth 7: 1.03 M corners, 247 k distinct in their blocks, 181 k nodes).
+  static constexpr std::size_t leaves_per_corner_block = 1024;
+
+  void add_corner_nodes(const std::vector<std::uint32_t>& leaves)
+  {
+    const std::size_t blocks = (leaves.size() + leaves_per_corner_block - 1) / leaves_per_corner_block;
+    std::vector<std::vector<std::uint64_t> > distinct(blocks);
+    parallel_for_blocks(blocks, [&](std::size_t first, std::size_t last) {
+      Packed_key_index seen;
+      seen.reserve(8 * leaves_per_corner_block);
+      for(std::size_t b = first; b < last; ++b)
+      {
+        seen.clear();
+        const std::size_t end = (std::min)(leaves.size(), (b + 1) * leaves_per_corner_block);
+        for(std::size_t i = b * leaves_per_corner_block; i < end; ++i)
+        {
+          const Int3 p = corner(leaves[i]);
+          const std::int32_t s = size(leaves[i]);
+          for(int o = 0; o < 8; ++o)
+          {
+            const std::uint64_t k = key({p[0] + ((o & 1) ? s : 0), p[1] + ((o & 2) ? s : 0), p[2] + ((o & 4) ? s : 0)});
+            if(seen.insert(k, 0).second)
+              distinct[b].push_back(k);
+          }
+        }
+      }
+    }, 1);
+    for(const std::vector<std::uint64_t>& block : distinct)
+      for(const std::uint64_t k : block)
+        add_node(k);
+  }
+
+  // Leaf centres are new nodes (a leaf's centre is inside it, every other node on a leaf's boundary): no index entry,
+  // their numbers are kept by cell.
+  void add_centre_nodes(const std::vector<std::uint32_t>& leaves)
+  {
+    const std::size_t first = m_lattice.int_nodes.size();
+    m_centre_nodes.assign(m_octree.cells.size(), Node_id(-1));
+    m_lattice.int_nodes.resize(first + leaves.size());
+    parallel_for_blocks(leaves.size(), [&](std::size_t begin, std::size_t end) {
+      for(std::size_t i = begin; i < end; ++i)
+      {
+        m_centre_nodes[leaves[i]] = Node_id(first + i);
+        m_lattice.int_nodes[first + i] = centre(leaves[i]);
+      }
+    });
+  }
+
+  void compute_node_coordinates()
+  {
+    reserve_in_huge_pages(m_lattice.nodes, m_lattice.int_nodes.size());
+    m_lattice.nodes.resize(m_lattice.int_nodes.size());
+    parallel_for_blocks(m_lattice.nodes.size(), [&](std::size_t begin, std::size_t end) {
+      for(std::size_t v = begin; v < end; ++v)
+        for(int i = 0; i < 3; ++i)
+          m_lattice.nodes[v][i] = m_lattice.origin[i] + double(m_lattice.int_nodes[v][i]) * m_step;
+    });
+  }
+
   // the tetrahedra of a run of leaves, in the order the leaves emit them
   struct Emitted
   {
@@ -246,17 +298,16 @@ private:
     return std::uint64_t(p[0]) | (std::uint64_t(p[1]) << 21) | (std::uint64_t(p[2]) << 42);
   }
 
-  Node_id add_node(const Int3& p)
+  static Int3 unpacked(const std::uint64_t k)
   {
-    const auto ins = m_index.insert(key(p), Node_id(m_lattice.int_nodes.size()));
-    if(ins.second)
-    {
-      m_lattice.int_nodes.push_back(p);
-      m_lattice.nodes.push_back({m_lattice.origin[0] + double(p[0]) * m_step,
-                                 m_lattice.origin[1] + double(p[1]) * m_step,
-                                 m_lattice.origin[2] + double(p[2]) * m_step});
-    }
-    return ins.first;
+    constexpr std::uint64_t mask = (std::uint64_t(1) << 21) - 1;
+    return {std::int32_t(k & mask), std::int32_t((k >> 21) & mask), std::int32_t(k >> 42)};
+  }
+
+  void add_node(const std::uint64_t k)
+  {
+    if(m_index.insert(k, Node_id(m_lattice.int_nodes.size())).second)
+      m_lattice.int_nodes.push_back(unpacked(k));
   }
   bool has_node(const Int3& p) const { return m_index.find(key(p)) != nullptr; }
   Node_id node(const Int3& p) const
@@ -274,6 +325,7 @@ private:
     Node_id id;
   };
   Corner corner_node(const Int3& p) const { return {p, node(p)}; }
+  Corner centre_node(std::uint32_t c) const { return {centre(c), m_centre_nodes[c]}; }
 
   void emit(const Corner& p, const Corner& q, const Corner& r, const Corner& s, Graded_tet_class cls,
             Emitted& out) const
@@ -353,15 +405,25 @@ private:
                             m_octree.max_depth);
   }
 
-  // The centre of a box face with a split edge, which template (c) fans from: the only node that is neither a leaf
-  // corner nor a leaf centre. No other face or edge holds that point, so adding it before the templates changes no
-  // split test of theirs.
-  void add_box_face_centre(std::uint32_t c, int axis, int side)
+  // The centres of the box faces with a split edge, which template (c) fans from: the only nodes that are neither leaf
+  // corners nor leaf centres. No other face or edge holds such a point, so adding them before the templates changes
+  // no split test of theirs. Found in parallel, numbered in leaf order.
+  void add_box_face_centres(const std::vector<std::uint32_t>& leaves)
   {
-    const std::array<Int3, 4> fc = face_corners(c, axis, side);
-    const bool on_box = fc[0][axis] == 0 || fc[0][axis] == 2 * m_lattice.cells_per_side;
-    if(on_box && any_split(edge_midpoint_nodes(fc)))
-      add_node(mid(fc[0], fc[2]));
+    const std::vector<std::uint64_t> centres =
+      parallel_gather<std::uint64_t>(leaves.size(), [&](std::size_t first, std::size_t last, std::vector<std::uint64_t>& out) {
+        for(std::size_t i = first; i < last; ++i)
+          for(int axis = 0; axis < 3; ++axis)
+            for(int side = 0; side < 2; ++side)
+            {
+              const std::array<Int3, 4> fc = face_corners(leaves[i], axis, side);
+              const bool on_box = fc[0][axis] == 0 || fc[0][axis] == 2 * m_lattice.cells_per_side;
+              if(on_box && any_split(edge_midpoint_nodes(fc)))
+                out.push_back(key(mid(fc[0], fc[2])));
+            }
+      });
+    for(const std::uint64_t k : centres)
+      add_node(k);
   }
 
   // The templates of the face of leaf c on `side` of `axis`; `ancestors`: c's (Bcc_octree::fill_ancestors).
@@ -373,7 +435,7 @@ private:
     const int nd = n < 0 ? -1 : m_octree.cells[n].depth;
     if(nd >= 0 && (nd < d || (nd == d && !side)))
       return; // emitted by the leaf across: the big side of a 1-depth disparity, or the other of two equal leaves
-    const Corner cc = corner_node(centre(c));
+    const Corner cc = centre_node(c);
     std::array<Corner, 4> fcn;
     for(std::size_t f = 0; f < 4; ++f)
       fcn[f] = corner_node(fc[f]);
@@ -393,7 +455,7 @@ private:
     }
     if(nd == d) // (a)
     {
-      emit_face_edges(cc, corner_node(centre(std::uint32_t(n))), fcn, edge_midpoint_nodes(fc),
+      emit_face_edges(cc, centre_node(std::uint32_t(n)), fcn, edge_midpoint_nodes(fc),
                       Graded_tet_class::REGULAR, Graded_tet_class::EDGE_MIDPOINT_HALF, out);
       return;
     }
@@ -417,7 +479,7 @@ private:
         throw std::logic_error("build_graded_bcc_lattice: the octree is not 2:1 balanced across faces");
       if(has_node(mid(a.p, m1.p)) || has_node(mid(a.p, m2.p)) || has_node(mid(g.p, m1.p)) || has_node(mid(g.p, m2.p)))
         throw std::logic_error("build_graded_bcc_lattice: the octree is not 2:1 balanced across edges");
-      const Corner cq = corner_node(centre(std::uint32_t(q)));
+      const Corner cq = centre_node(std::uint32_t(q));
       emit(cc, g, a, m1, Graded_tet_class::LARGE_FACE_TRANSITION, out);
       emit(cc, g, a, m2, Graded_tet_class::LARGE_FACE_TRANSITION, out);
       emit(cq, g, a, m1, Graded_tet_class::SMALL_FACE_TRANSITION, out);
@@ -427,7 +489,8 @@ private:
 
   const Bcc_octree& m_octree;
   Graded_bcc_lattice& m_lattice;
-  Packed_key_index m_index; // the node of each lattice point, by its packed integer coordinates
+  Packed_key_index m_index; // the node of each lattice point but the leaf centres, by its packed integer coordinates
+  std::vector<Node_id> m_centre_nodes; // the node at the centre of each leaf, by cell
   double m_step = 0;
 };
 

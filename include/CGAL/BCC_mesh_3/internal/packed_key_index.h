@@ -11,6 +11,9 @@
 // per tetrahedron in one, and std::unordered_map's allocated entry per node and pointer chase per lookup were most
 // of that stage's time; the smoothing finds the columns of its grid of vertex groups in another.
 
+#include <CGAL/BCC_mesh_3/internal/huge_pages.h>
+
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <utility>
@@ -41,8 +44,8 @@ class Packed_key_index
   }
   void rehash(const std::size_t capacity)
   {
-    std::vector<std::uint64_t> keys(capacity, no_key);
-    std::vector<std::uint32_t> ids(capacity);
+    std::vector<std::uint64_t> keys = vector_in_huge_pages(capacity, no_key);
+    std::vector<std::uint32_t> ids = vector_in_huge_pages<std::uint32_t>(capacity);
     m_shift = 64;
     for(std::size_t c = capacity; c > 1; c /= 2)
       --m_shift;
@@ -79,6 +82,12 @@ public:
     m_ids[i] = id;
     ++m_size;
     return {id, true};
+  }
+  // empties the index, keeping its table
+  void clear()
+  {
+    std::fill(m_keys.begin(), m_keys.end(), no_key);
+    m_size = 0;
   }
   // the value of key, or null
   const std::uint32_t* find(const std::uint64_t key) const
