@@ -176,7 +176,7 @@ public:
   const std::vector<Coord3>& lattice_nodes() const { return *m_nodes; }
   const std::vector<std::int8_t>& signs() const { return m_signs; }
 
-  // `triangles`: the input surface as a range of triangles (see build_octree), used by the octree only.
+  // `triangles`: the input surface as a random-access range of triangles (see build_octree), used by the octree only.
   template <class TriangleRange, class Point_3>
   void operator()(const Bbox_3& bbox, const TriangleRange& triangles, Tetrahedron_soup<Point_3>& soup)
   {

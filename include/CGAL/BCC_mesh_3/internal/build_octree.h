@@ -249,6 +249,10 @@ inline void balance_octree(Bcc_octree& octree)
       const std::int32_t c = octree.descend(start, p[0], p[1], p[2], d - 1);
       return octree.cells[c].depth + 1 < d ? c : -1;
     };
+    // A too coarse leaf of depth d - 2 is fine enough for every neighbour once split: the pairs that would split it
+    // again do nothing in the serial pass (half of them on bunny00 at depth 7), so the next pair of the same leaf is
+    // not gathered and a leaf already split is passed over.
+    const auto once_is_enough = [&](std::int32_t coarse) { return octree.cells[coarse].depth + 2 == d; };
     const std::vector<Unbalanced> unbalanced = parallel_gather<Unbalanced>(
       level.size(), [&](std::size_t first, std::size_t last, std::vector<Unbalanced>& out) {
         Bcc_octree::Ancestors ancestors;
@@ -258,6 +262,7 @@ inline void balance_octree(Bcc_octree& octree)
           if(leaf.first_child >= 0) // split after it was queued
             continue;
           octree.fill_ancestors(leaf.min, d, ancestors);
+          std::int32_t last_coarse = -1;
           for(std::size_t j = 0; j < direction_count; ++j)
           {
             const std::array<std::int64_t, 3> p = neighbour_point(level[i], directions[j]);
@@ -267,13 +272,16 @@ inline void balance_octree(Bcc_octree& octree)
             if(common_depth >= d - 1) // p is in the leaf's parent, split
               continue;
             const std::int32_t coarse = too_coarse(ancestors[std::size_t(common_depth)], p);
-            if(coarse >= 0)
+            if(coarse >= 0 && !(coarse == last_coarse && once_is_enough(coarse)))
               out.push_back({i * direction_count + j, coarse});
+            last_coarse = coarse;
           }
         }
       });
     for(const Unbalanced& u : unbalanced)
     {
+      if(once_is_enough(u.start) && !octree.is_leaf(std::size_t(u.start)))
+        continue;
       const std::array<std::int64_t, 3> p =
         neighbour_point(level[u.pair / direction_count], directions[u.pair % direction_count]);
       for(std::int32_t c = too_coarse(u.start, p); c >= 0; c = too_coarse(c, p))
@@ -297,6 +305,38 @@ struct Triangle_data
   bool has_normal = false;
   double longest_edge2 = 0;
 };
+
+// The refinement's data of triangle t (indexable as t[0], t[1], t[2], each point as p[0], p[1], p[2]).
+template <class Triangle>
+Triangle_data triangle_data(const Triangle& t)
+{
+  Triangle_data d;
+  // Start at the lexicographically smallest corner (a rotation keeps the orientation), so that the
+  // rounded normal, hence the refinement, does not depend on where the input starts its faces.
+  int first = 0;
+  for(int i = 1; i < 3; ++i)
+    if(std::lexicographical_compare(&t[i][0], &t[i][0] + 3, &t[first][0], &t[first][0] + 3))
+      first = i;
+  const auto& t0 = t[first];
+  const auto& t1 = t[(first + 1) % 3];
+  const auto& t2 = t[(first + 2) % 3];
+  const Epick::Point_3 p(t0[0], t0[1], t0[2]), q(t1[0], t1[1], t1[2]), r(t2[0], t2[1], t2[2]);
+  d.triangle = Epick::Triangle_3(p, q, r);
+  d.bbox = p.bbox() + q.bbox() + r.bbox();
+  const double u[3] = {q.x() - p.x(), q.y() - p.y(), q.z() - p.z()};
+  const double v[3] = {r.x() - p.x(), r.y() - p.y(), r.z() - p.z()};
+  const double w[3] = {r.x() - q.x(), r.y() - q.y(), r.z() - q.z()};
+  const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if(len > 0 && std::isfinite(len))
+  {
+    d.normal = {n[0] / len, n[1] / len, n[2] / len};
+    d.has_normal = true;
+  }
+  d.longest_edge2 = (std::max)({u[0] * u[0] + u[1] * u[1] + u[2] * u[2], v[0] * v[0] + v[1] * v[1] + v[2] * v[2],
+                                w[0] * w[0] + w[1] * w[1] + w[2] * w[2]});
+  return d;
+}
 
 inline bool lies_inside(const Bbox_3& inner, const Bbox_3& outer)
 {
@@ -494,7 +534,7 @@ struct Refinement
 
 } // namespace octree_detail
 
-// Stage 1 entry point. `triangles` is a range of triangles, each indexable as t[0], t[1], t[2] giving
+// Stage 1 entry point. `triangles` is a random-access range of triangles, each indexable as t[0], t[1], t[2] giving
 // points indexable as p[0], p[1], p[2] (e.g. std::array<std::array<double,3>,3>), so that any
 // oracle can feed it. `bbox` is the input's bounding box. The result is balanced. The subtrees of the cells up to
 // `parallel_levels` below the root are refined in parallel; the octree does not depend on it. Two levels, 64
@@ -524,35 +564,11 @@ void build_octree(const TriangleRange& triangles, const Bbox_3& bbox, const Octr
 
   std::vector<Triangle_data> tris;
   reserve_in_huge_pages(tris, triangles.size());
-  for(const auto& t : triangles)
-  {
-    Triangle_data d;
-    // Start at the lexicographically smallest corner (a rotation keeps the orientation), so that the
-    // rounded normal, hence the refinement, does not depend on where the input starts its faces.
-    int first = 0;
-    for(int i = 1; i < 3; ++i)
-      if(std::lexicographical_compare(&t[i][0], &t[i][0] + 3, &t[first][0], &t[first][0] + 3))
-        first = i;
-    const auto& t0 = t[first];
-    const auto& t1 = t[(first + 1) % 3];
-    const auto& t2 = t[(first + 2) % 3];
-    const Epick::Point_3 p(t0[0], t0[1], t0[2]), q(t1[0], t1[1], t1[2]), r(t2[0], t2[1], t2[2]);
-    d.triangle = Epick::Triangle_3(p, q, r);
-    d.bbox = p.bbox() + q.bbox() + r.bbox();
-    const double u[3] = {q.x() - p.x(), q.y() - p.y(), q.z() - p.z()};
-    const double v[3] = {r.x() - p.x(), r.y() - p.y(), r.z() - p.z()};
-    const double w[3] = {r.x() - q.x(), r.y() - q.y(), r.z() - q.z()};
-    const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if(len > 0 && std::isfinite(len))
-    {
-      d.normal = {n[0] / len, n[1] / len, n[2] / len};
-      d.has_normal = true;
-    }
-    d.longest_edge2 = (std::max)({u[0] * u[0] + u[1] * u[1] + u[2] * u[2], v[0] * v[0] + v[1] * v[1] + v[2] * v[2],
-                                  w[0] * w[0] + w[1] * w[1] + w[2] * w[2]});
-    tris.push_back(d);
-  }
+  tris.resize(triangles.size());
+  parallel_for_blocks(tris.size(), [&](std::size_t first, std::size_t last) {
+    for(std::size_t i = first; i < last; ++i)
+      tris[i] = triangle_data(triangles[i]);
+  });
 
   const Refinement refinement{tris, settings, octree.cube_side / double(octree.finest_per_side())};
   refinement.refine(octree, boost::irange(std::uint32_t(0), std::uint32_t(tris.size())), parallel_levels);
