@@ -32,6 +32,7 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <optional>
 #include <stdexcept>
 #include <type_traits>
 #include <vector>
@@ -186,9 +187,7 @@ void mesh_triangle_mesh(const TriangleMesh& tm, VertexPointMap vpm, const GeomTr
   }
   Real_timer timer;
   timer.start();
-  if(inside_test == Inside_test::WINDING_NUMBER ||
-     (inside_test == Inside_test::AUTOMATIC &&
-      (!CGAL::is_closed(tm) || Polygon_mesh_processing::does_self_intersect(tm, np))))
+  if(inside_test == Inside_test::WINDING_NUMBER || (inside_test == Inside_test::AUTOMATIC && !CGAL::is_closed(tm)))
   {
     mesh_faces_by_winding_number();
     return;
@@ -197,9 +196,26 @@ void mesh_triangle_mesh(const TriangleMesh& tm, VertexPointMap vpm, const GeomTr
     throw std::invalid_argument("the input surface is not closed (it has border edges)");
 
   using Oracle = Triangle_mesh_oracle<TriangleMesh, GeomTraits, VertexPointMap>;
-  const Oracle oracle(tm, vpm, gt);
+  std::optional<Oracle> oracle;
+  bool self_intersects = false;
+  const auto check = [&]() { self_intersects = Polygon_mesh_processing::does_self_intersect(tm, np); };
+  const auto build_oracle = [&]() { oracle.emplace(tm, vpm, gt); };
+  // The exact test needs a surface free of self-intersections. Checking it and building the oracle's tree are
+  // independent (bunny00: 0.10 and 0.045 s), so with a second thread the tree is built beside the check, and
+  // thrown away for a surface that self-intersects.
+  if(inside_test == Inside_test::AUTOMATIC && available_threads() > 1)
+    parallel_invoke(check, build_oracle);
+  else if(inside_test == Inside_test::AUTOMATIC)
+    check();
+  if(self_intersects)
+  {
+    mesh_faces_by_winding_number();
+    return;
+  }
+  if(!oracle)
+    build_oracle();
   timer.stop();
-  run_mesher(oracle, Polygon_mesh_processing::bbox(tm, np), surface_triangles(tm, vpm), settings, timer.time(), stats,
+  run_mesher(*oracle, Polygon_mesh_processing::bbox(tm, np), surface_triangles(tm, vpm), settings, timer.time(), stats,
              soup);
 }
 

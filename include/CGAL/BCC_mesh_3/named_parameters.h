@@ -269,8 +269,9 @@ unspecified_type smoothing(bool value);
 unspecified_type smoothing_iterations(int value);
 
 /// \ingroup PkgBCCMesh3Ref
-/// \brief sets the number of threads of the parallel stages (signs, cut points, stencil decisions); 0 uses
-/// every hardware thread. Needs TBB (`CGAL_LINKED_WITH_TBB`); without it one thread runs. The output is the
+/// \brief sets the number of threads of the parallel stages (octree, lattice, signs, cut points, snap, stencils,
+/// smoothing, the C3T3's face matching; the self-intersection check of `Inside_test::AUTOMATIC` runs beside the
+/// oracle's construction); 0 uses every hardware thread. Needs TBB (`CGAL_LINKED_WITH_TBB`); without it one thread runs. The output is the
 /// same, bit for bit, whatever the number. Type `int`, default `1`; must not be negative.
 unspecified_type threads(int value);
 

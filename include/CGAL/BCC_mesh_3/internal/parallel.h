@@ -22,6 +22,7 @@
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/parallel_sort.h>
 #include <tbb/task_arena.h>
 #endif
@@ -43,6 +44,28 @@ void with_threads(int threads, const F& f)
 #else
   (void)threads;
   f();
+#endif
+}
+
+// The number of threads the parallel loops may use here (1 without TBB).
+inline int available_threads()
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  return tbb::this_task_arena::max_concurrency();
+#else
+  return 1;
+#endif
+}
+
+// f() and g(), side by side when there are threads for both.
+template <class F, class G>
+void parallel_invoke(const F& f, const G& g)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::parallel_invoke(f, g);
+#else
+  f();
+  g();
 #endif
 }
 
