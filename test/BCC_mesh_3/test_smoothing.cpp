@@ -317,6 +317,22 @@ TEST(BCC_smoothing, corner_tree_finds_the_nearest_triangle_after_moves)
       EXPECT_LE(std::sqrt(d2), now.corner_reach()) << f;
     }
   const double reach = now.corner_reach() + tree.drift(points);
+  // The same with the longer half of the triangles listed as long: the other half's shorter reach, and every long
+  // one offered.
+  std::vector<double> longest_edges;
+  for(std::size_t f = 0; f < triangles.size(); ++f)
+    if(!now.is_degenerate(f))
+    {
+      double e2 = 0;
+      for(int i = 0; i < 3; ++i)
+        e2 = std::max(e2, CGAL::squared_distance(now.triangle(f).vertex(i), now.triangle(f).vertex(i + 1)));
+      longest_edges.push_back(std::sqrt(e2));
+    }
+  std::nth_element(longest_edges.begin(), longest_edges.begin() + longest_edges.size() / 2, longest_edges.end());
+  const BI::Current_triangles<K::Point_3> split(points, triangles, longest_edges[longest_edges.size() / 2]);
+  EXPECT_GE(split.long_triangles().size(), triangles.size() / 3);
+  EXPECT_LT(split.corner_reach(), 0.9 * now.corner_reach());
+  const double split_reach = split.corner_reach() + tree.drift(points);
 
   std::uniform_real_distribution<double> in_box(-3, double(n) + 2);
   for(int k = 0; k < 2000; ++k)
@@ -340,13 +356,13 @@ TEST(BCC_smoothing, corner_tree_finds_the_nearest_triangle_after_moves)
     EXPECT_NEAR(first_corner_d2, corner_d2, 1e-12 * corner_d2) << "query " << k;
     const std::size_t random_hint = (std::size_t(k) * 7919) % triangles.size(); // degenerate ones included
     for(const std::size_t hint : {first, random_hint, std::size_t(-1)})
+    {
       EXPECT_EQ(tree.nearest(q, hint, reach, now).second, nearest) << "query " << k << ", hint " << hint;
+      EXPECT_EQ(tree.nearest(q, hint, split_reach, split).second, nearest) << "query " << k << ", hint " << hint;
+    }
   }
 }
 
-// The corner reach is tight: just above the centre of an equilateral triangle, whose corners are all at exactly the
-// longest edge over sqrt(3) from it, the search must still reach them, though a small triangle slightly farther away
-// has its corners much nearer. A reach 1% shorter returns the small triangle.
 // The rows of input triangles around the boundary vertices (Near_input_triangles) answer the smoothing's
 // closest-point questions as the whole tree would, near their box (from the row) and farther (by the tree).
 // Checked against the tree on a bumpy grid surface, for queries from on the vertex to twice the box's reach away.
@@ -507,6 +523,9 @@ TEST(BCC_smoothing, input_triangles_are_ordered_whatever_the_input_order)
   }
 }
 
+// The corner reach is tight: just above the centre of an equilateral triangle, whose corners are all at exactly the
+// longest edge over sqrt(3) from it, the search must still reach them, though a small triangle slightly farther away
+// has its corners much nearer. A reach 1% shorter returns the small triangle.
 TEST(BCC_smoothing, corner_tree_reaches_the_corners_of_a_large_triangle_below_the_query)
 {
   const double h = std::sqrt(3.), c = h / 3;
@@ -518,7 +537,17 @@ TEST(BCC_smoothing, corner_tree_reaches_the_corners_of_a_large_triangle_below_th
   const BI::Current_triangles<K::Point_3> now(points, triangles);
   const K::Point_3 q(1, c, 0.002); // 0.002 from the large triangle, 0.003 from the small one
   for(const std::size_t hint : {std::size_t(0), std::size_t(1)})
+  {
     EXPECT_EQ(tree.nearest(q, hint, now.corner_reach() + tree.drift(points), now).second, 0u) << "hint " << hint;
+    EXPECT_EQ(tree.nearest(q, hint, 0.99 * now.corner_reach(), now).second, 1u) << "hint " << hint;
+  }
+  // With the large triangle listed as long, the reach is the small one's, far too short for the large one's corners:
+  // the search offers it as a long triangle.
+  const BI::Current_triangles<K::Point_3> split(points, triangles, 1.);
+  ASSERT_EQ(split.long_triangles(), std::vector<std::size_t>{0});
+  EXPECT_LT(split.corner_reach(), 0.01);
+  for(const std::size_t hint : {std::size_t(0), std::size_t(1)})
+    EXPECT_EQ(tree.nearest(q, hint, split.corner_reach() + tree.drift(points), split).second, 0u) << "hint " << hint;
 }
 
 TEST(BCC_smoothing, zero_iterations_is_no_smoothing)

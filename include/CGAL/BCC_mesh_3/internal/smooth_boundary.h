@@ -113,6 +113,12 @@ constexpr double near_input_reach = 0.25;
 // depth 6: 0.78M probes for 27k groups and 75k triangles, 7.6 per item; at most 7.0 to 8.8 on the public meshes at
 // depths 6 and 7, counted before the probes were clipped to the keys' range).
 constexpr std::size_t columns_per_item = 16;
+// The pulls' search reaches as far beyond the nearest corners as the largest boundary triangle needs, except the
+// triangles with an edge longer than this many mean boundary edge lengths, which every search offers instead. On
+// fandisk at depth 5 the triangles' longest edges have a median of 0.027, a 99th percentile of 0.067 and a maximum of
+// 0.133: with 3, 46 to 123 of its 9,924 triangles are long, and the three calls' searches took 8.7 ms instead of 16.0
+// (with 2, 762 long triangles offered to every search cost as much as they spared).
+constexpr double long_triangle_edges = 3;
 // A coordinate of the gradient of a star's smallest angle below this many degrees per mean boundary edge length
 // counts as 0: about 1% of the rates of a star's angles, which are tens of degrees per edge length.
 constexpr double gradient_tie_deg = 0.5;
@@ -508,7 +514,8 @@ inline Adjacency triangles_around_vertices(const std::size_t n, const std::vecto
 }
 
 // The boundary triangles at the points' positions now, each built when asked for (a list of them cost the pulls 80
-// bytes a triangle at every call), the degenerate ones marked: the searches skip them.
+// bytes a triangle at every call), the degenerate ones marked: the searches skip them. Those with an edge longer than
+// `long_edge` are listed apart: the searches offer them all, and the corner reach is that of the others.
 template <class Point_3>
 class Current_triangles
 {
@@ -516,14 +523,16 @@ class Current_triangles
   const std::vector<Point_3>& m_points;
   const std::vector<std::array<std::size_t, 3> >& m_triangles;
   std::vector<char> m_degenerate;
+  std::vector<std::size_t> m_long; // increasing
   bool m_all_degenerate = true;
   double m_corner_reach = 0;
 
 public:
-  Current_triangles(const std::vector<Point_3>& points, const std::vector<std::array<std::size_t, 3> >& triangles)
+  Current_triangles(const std::vector<Point_3>& points, const std::vector<std::array<std::size_t, 3> >& triangles,
+                    const double long_edge = std::numeric_limits<double>::infinity())
     : m_points(points), m_triangles(triangles), m_degenerate(triangles.size(), 0)
   {
-    double longest2 = 0;
+    double longest2 = 0; // of the triangles not listed as long
     for(std::size_t f = 0; f < triangles.size(); ++f)
     {
       const Triangle t = triangle(f);
@@ -531,8 +540,13 @@ public:
       if(m_degenerate[f])
         continue;
       m_all_degenerate = false;
+      double edge2 = 0;
       for(int i = 0; i < 3; ++i)
-        longest2 = (std::max)(longest2, CGAL::to_double(CGAL::squared_distance(t.vertex(i), t.vertex(i + 1))));
+        edge2 = (std::max)(edge2, CGAL::to_double(CGAL::squared_distance(t.vertex(i), t.vertex(i + 1))));
+      if(std::sqrt(edge2) > long_edge)
+        m_long.push_back(f);
+      else
+        longest2 = (std::max)(longest2, edge2);
     }
     // Every point of a triangle lies within its circumradius of a corner if no angle is obtuse, else within half its
     // longest edge; both are at most the longest edge over sqrt(3).
@@ -545,9 +559,11 @@ public:
   }
   bool is_degenerate(const std::size_t f) const { return m_degenerate[f] != 0; }
   bool all_degenerate() const { return m_all_degenerate; }
-  // The farthest a point of a triangle can lie from the nearest of its corners, of the triangles that are not
-  // degenerate, the only ones a search considers.
+  // The farthest a point of a triangle can lie from the nearest of its corners, of the triangles that are neither
+  // degenerate (no search considers those) nor long.
   double corner_reach() const { return m_corner_reach; }
+  // the triangles with an edge longer than `long_edge`, not degenerate, increasing
+  const std::vector<std::size_t>& long_triangles() const { return m_long; }
 };
 
 // The boundary triangle nearest to a point, for the pulls: a k-d tree over the triangles' corners as they were when
@@ -651,10 +667,10 @@ public:
   }
 
   // The closest point to q on the triangles `now` (not all degenerate) and the triangle holding it, the smallest of
-  // those as near. `hint`: a triangle, or none (a degenerate one counts as none). A point of a triangle within d of
-  // q now has a corner of the triangle within d + `reach` of q when the tree was built, `reach` the corner reach of
-  // `now` plus the drift, so the nearest triangle is around the corners the tree finds within the hint's distance
-  // plus `reach`.
+  // those as near. `hint`: a triangle, or none (a degenerate one counts as none). A point of a triangle that is not
+  // long within d of q now has a corner of the triangle within d + `reach` of q when the tree was built, `reach` the
+  // corner reach of `now` plus the drift, so the nearest triangle is a long one or around the corners the tree finds
+  // within the hint's distance plus `reach`.
   std::pair<Point, std::size_t> nearest(const Point& q, const std::size_t hint, const double reach,
                                         const Current_triangles<Point>& now) const
   {
@@ -672,6 +688,8 @@ public:
         for(const Adjacency::Item* f = m_vertex_triangles.begin(v); f != m_vertex_triangles.end(v); ++f)
           best.offer(*f);
       }
+      for(const std::size_t f : now.long_triangles())
+        best.offer(f);
     }
     if(best.triangle == m_triangles.size()) // no hint, or a `reach` too short to reach the hint's corners: all
       for(std::size_t f = 0; f < m_triangles.size(); ++f)
@@ -909,7 +927,7 @@ class Boundary_smoother
   // at the second and third calls).
   std::vector<Pull> pulls(const std::vector<Coord3>& input_vertices, const double min_distance)
   {
-    const Current_triangles<Point> now(m_soup.points, m_triangles);
+    const Current_triangles<Point> now(m_soup.points, m_triangles, long_triangle_edges * m_mean_edge_length);
     std::vector<Pull> result;
     if(now.all_degenerate())
       return result;
