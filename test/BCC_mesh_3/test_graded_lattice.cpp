@@ -622,17 +622,24 @@ TEST(GradedLattice, ParallelRefinementIsTheDepthFirstOne)
   }
 }
 
+// bunny00's octree at depth 6 (34,238 leaves): many blocks for the lattice's parallel passes
+I::Bcc_octree bunny00_octree_at_depth_6()
+{
+  CGAL::Bbox_3 bbox;
+  const std::vector<Triangle> tris = read_triangles(data_dir() + "/meshes/bunny00.off", bbox);
+  EXPECT_FALSE(tris.empty());
+  I::Octree_settings s;
+  s.max_depth = 6;
+  I::Bcc_octree tree;
+  I::build_octree(tris, bbox, s, tree);
+  return tree;
+}
+
 // The lattice's tetrahedra are emitted by blocks of leaves in parallel: nodes, tetrahedra and their order are those
 // of one thread, on bunny00 (several rounds of blocks) and on random balanced trees (box faces with split edges).
 TEST(GradedLattice, ParallelTetrahedraAreTheSerialOnes)
 {
-  CGAL::Bbox_3 bbox;
-  const std::vector<Triangle> tris = read_triangles(data_dir() + "/meshes/bunny00.off", bbox);
-  ASSERT_FALSE(tris.empty());
-  std::vector<I::Bcc_octree> trees(1);
-  I::Octree_settings s;
-  s.max_depth = 6;
-  I::build_octree(tris, bbox, s, trees[0]);
+  std::vector<I::Bcc_octree> trees(1, bunny00_octree_at_depth_6());
   EXPECT_GT(trees[0].leaves().size(), std::size_t(3 * 16 * 256));
   std::mt19937 rng(777);
   for(int trial = 0; trial < 4; ++trial)
@@ -710,13 +717,7 @@ std::vector<Int3> nodes_by_definition(const I::Bcc_octree& t, std::size_t& box_f
 // (many blocks, a face-graded tree) and on random balanced trees (box faces with split edges), on one thread or two.
 TEST(GradedLattice, NodesAreNumberedInOrderOfFirstOccurrence)
 {
-  CGAL::Bbox_3 bbox;
-  const std::vector<Triangle> tris = read_triangles(data_dir() + "/meshes/bunny00.off", bbox);
-  ASSERT_FALSE(tris.empty());
-  std::vector<I::Bcc_octree> trees(1);
-  I::Octree_settings s;
-  s.max_depth = 6;
-  I::build_octree(tris, bbox, s, trees[0]);
+  std::vector<I::Bcc_octree> trees(1, bunny00_octree_at_depth_6());
   EXPECT_GT(trees[0].leaves().size(), std::size_t(8 * 1024));
   std::mt19937 rng(4242);
   for(int trial = 0; trial < 6; ++trial)
