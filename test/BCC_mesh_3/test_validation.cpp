@@ -365,6 +365,48 @@ TEST(DihedralAngles, AngleBoundFilterNeverAcceptsWhatExactArithmeticRejects)
   EXPECT_GE(double(clear_decided), 0.99 * double(clear));
 }
 
+// The smoothing takes a tetrahedron's orientation from the six-fold volume its angles are computed with when the
+// rounding error bound decides it. That must never certify a tetrahedron that the exact predicate finds flat or
+// inverted: corners within 1e-12 to 1e-17 of the plane of the others (on either side, or exactly on it) put the
+// rounded volume's sign at stake. It must also decide the clear cases, or it would only move the cost.
+TEST(DihedralAngles, VolumeFilterNeverCertifiesWhatTheExactOrientationRejects)
+{
+  namespace I = CGAL::BCC_mesh_3::internal;
+  std::mt19937_64 random(20261222);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  const auto point = [](const I::Coord3& c) { return Point(c[0], c[1], c[2]); };
+  std::size_t rounded_positive_but_not = 0, clear = 0, clear_decided = 0;
+  for(int i = 0; i < 8000; ++i)
+  {
+    std::array<I::Coord3, 4> t = random_tetrahedron(random);
+    const bool near_flat = i % 2 == 1;
+    if(near_flat) // the fourth corner on the segment between two points of the other corners' plane, off it by e
+    {
+      const double a = unit(random), b = unit(random), e = std::pow(10., -12 - i % 6) * unit(random);
+      for(int k = 0; k < 3; ++k)
+        t[3][k] = t[0][k] + a * (t[1][k] - t[0][k]) + b * (t[2][k] - t[0][k]) + (i % 10 == 1 ? 0. : e);
+    }
+    if(i % 4 >= 2) // scaled and offset
+      for(auto& p : t)
+        for(double& c : p)
+          c = c * 1e-6 + 1e6;
+    const I::Tet_normals<double> normals = I::tet_normals<double>(t[0], t[1], t[2], t[3]);
+    const bool certified = I::certainly_positive_volume(normals, I::extent_for_error_bounds(t[0], t[1], t[2], t[3]));
+    const bool positive = K().orientation_3_object()(point(t[0]), point(t[1]), point(t[2]), point(t[3])) ==
+                          CGAL::POSITIVE;
+    ASSERT_FALSE(certified && !positive) << "tetrahedron " << i;
+    rounded_positive_but_not += normals.six_volume > 0 && !positive;
+    if(!near_flat && positive)
+    {
+      ++clear;
+      clear_decided += certified;
+    }
+  }
+  EXPECT_GT(rounded_positive_but_not, 20u) << "no rounded volume was positive for a tetrahedron that is not";
+  ASSERT_GT(clear, 1000u);
+  EXPECT_GE(double(clear_decided), 0.99 * double(clear));
+}
+
 TEST(BuildC3t3, KuhnCubeOneTetrahedronLabelled)
 {
   Soup soup = kuhn_grid(1, [](double, double, double) { return 0; });

@@ -113,11 +113,10 @@ inline std::array<double, 6> edge_dihedral_cosines(const Tet_normals<double>& t)
 // the edges whose cosine is within the margin of the largest, and not at all when even the largest is below
 // cos(upper) by the margin: the tetrahedron's angles are then all larger than `upper`. When the result is below
 // `upper`, `*cos_result` (if given) gets its cosine as computed here, good for the next call's cos_upper.
-template <class Coord3>
-double min_dihedral_angle_deg_capped(const Coord3& p0, const Coord3& p1, const Coord3& p2, const Coord3& p3,
-                                     double upper, double cos_upper, double* cos_result = nullptr)
+// `t`: the tetrahedron's tet_normals<double>, for a caller that needs them for something else too.
+inline double min_dihedral_angle_deg_capped(const Tet_normals<double>& t, double upper, double cos_upper,
+                                            double* cos_result = nullptr)
 {
-  const Tet_normals<double> t = tet_normals<double>(p0, p1, p2, p3);
   if(!(t.six_volume > 0))
   {
     if(cos_result && upper > 0)
@@ -141,6 +140,13 @@ double min_dihedral_angle_deg_capped(const Coord3& p0, const Coord3& p1, const C
       }
     }
   return smallest;
+}
+
+template <class Coord3>
+double min_dihedral_angle_deg_capped(const Coord3& p0, const Coord3& p1, const Coord3& p2, const Coord3& p3,
+                                     double upper, double cos_upper, double* cos_result = nullptr)
+{
+  return min_dihedral_angle_deg_capped(tet_normals<double>(p0, p1, p2, p3), upper, cos_upper, cos_result);
 }
 
 // Calls f(e, angle) for each edge e of a tetrahedron of positive volume (normals t) whose dihedral angle, as
@@ -204,12 +210,9 @@ double min_dihedral_angle_deg(const Coord3& p0, const Coord3& p1, const Coord3& 
   return min_dihedral_angle_deg_capped(p0, p1, p2, p3, 180., -1.);
 }
 
-// The interval test below, first in plain double with an a priori bound on its rounding error, which decides all but
-// the near ties at a fraction of the intervals' cost (37% of the snap stage was the interval test, bunny00 at depth 7).
-// True only when every dihedral angle of p0p1p2p3 is certainly larger than the angle whose squared cosine is at least
-// `cos_bound_sq_lower`; false also when the bound leaves it open. Valid in any rounding mode, so each operation's
-// relative error is at most v = 2^-52. With M at least every coordinate difference of the corners (the largest
-// extent of their box):
+// A priori bounds on the rounding of tet_normals<double>, valid in any rounding mode, so each operation's relative
+// error is at most v = 2^-52. With M at least every coordinate difference of the corners (the largest extent of their
+// box):
 // - a normal's coordinate (two products of rounded differences, their difference) is off by at most 8vM^2, and at most
 //   2M^2 in size;
 // - a dot product of two normals (three products of perturbed normals, their rounding, two sums) by at most
@@ -217,10 +220,11 @@ double min_dihedral_angle_deg(const Coord3& p0, const Coord3& p1, const Coord3& 
 // - the six-fold volume (a normal dotted with a rounded difference) by at most 48vM^3 < 1.1e-14 M^3.
 // 1e-12 M^4 and 1e-12 M^3 cover these with a margin of 30 for the higher-order terms and the rounding of M, of the
 // bounds and of the last comparison (which takes a relative 1e-14 more). M within [1e-30, 1e30] keeps M^8 clear of
-// overflow and makes underflow's absolute errors negligible against the bounds; outside it, the intervals decide.
+// overflow and makes underflow's absolute errors negligible against the bounds; outside it, they are not used.
+
+// M for the corners p0p1p2p3: the largest extent of their box, or 0 outside [1e-30, 1e30].
 template <class Coord3>
-bool certainly_above_angle_by_error_bound(const Coord3& p0, const Coord3& p1, const Coord3& p2, const Coord3& p3,
-                                          const double cos_bound_sq_lower)
+double extent_for_error_bounds(const Coord3& p0, const Coord3& p1, const Coord3& p2, const Coord3& p3)
 {
   double m = 0;
   for(int k = 0; k < 3; ++k)
@@ -229,12 +233,30 @@ bool certainly_above_angle_by_error_bound(const Coord3& p0, const Coord3& p1, co
     const double hi = (std::max)((std::max)(double(p0[k]), double(p1[k])), (std::max)(double(p2[k]), double(p3[k])));
     m = (std::max)(m, hi - lo);
   }
-  if(!(m >= 1e-30 && m <= 1e30))
-    return false;
-  const double m2 = m * m, error_of_dot = 1e-12 * (m2 * m2), error_of_volume = 1e-12 * (m2 * m);
+  return (m >= 1e-30 && m <= 1e30) ? m : 0.;
+}
+
+// Whether the tetrahedron of normals `t` (tet_normals<double>), of corners whose extent_for_error_bounds is `m`,
+// certainly has a positive volume: its six-fold volume exceeds 1e-12 M^3. False also when that leaves it open
+// (m = 0 included), for the caller to decide exactly.
+inline bool certainly_positive_volume(const Tet_normals<double>& t, const double m)
+{
+  return m > 0 && t.six_volume > 1e-12 * (m * m * m);
+}
+
+// The interval test below, first in plain double with the bounds above, which decide all but the near ties at a
+// fraction of the intervals' cost (37% of the snap stage was the interval test, bunny00 at depth 7).
+// True only when every dihedral angle of p0p1p2p3 is certainly larger than the angle whose squared cosine is at least
+// `cos_bound_sq_lower`; false also when the bounds leave it open (then the intervals decide).
+template <class Coord3>
+bool certainly_above_angle_by_error_bound(const Coord3& p0, const Coord3& p1, const Coord3& p2, const Coord3& p3,
+                                          const double cos_bound_sq_lower)
+{
+  const double m = extent_for_error_bounds(p0, p1, p2, p3);
   const Tet_normals<double> t = tet_normals<double>(p0, p1, p2, p3);
-  if(!(t.six_volume > error_of_volume))
+  if(!certainly_positive_volume(t, m))
     return false;
+  const double m2 = m * m, error_of_dot = 1e-12 * (m2 * m2);
   std::array<double, 4> squared_length_lower;
   for(int k = 0; k < 4; ++k)
   {

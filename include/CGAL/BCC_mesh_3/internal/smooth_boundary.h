@@ -836,15 +836,18 @@ class Boundary_smoother
 
   // min(smallest dihedral angle of `tet` with its vertex v at x, upper), given cos_upper = cos(upper), and its
   // cosine in `cos_result` when below `upper` (see min_dihedral_angle_deg_capped); -1 if it is not positively
-  // oriented. v: a vertex of `tet`, or none to take it as it is.
+  // oriented. v: a vertex of `tet`, or none to take it as it is. The orientation is exact: the angles' own volume
+  // decides it when its rounding error bound does, the exact predicate otherwise (a near-flat tetrahedron).
   double tet_min_angle(const Tetrahedron& tet, const std::size_t v, const Coord3& x, const double upper = 180,
                        const double cos_upper = -1, double* cos_result = nullptr) const
   {
     const std::array<Coord3, 4> c = corners(tet, v, x);
+    const Tet_normals<double> normals = tet_normals<double>(c[0], c[1], c[2], c[3]);
     const auto point = [&c](const std::size_t i) { return Point(c[i][0], c[i][1], c[i][2]); };
-    if(Orientation_3()(point(0), point(1), point(2), point(3)) != POSITIVE)
+    if(!certainly_positive_volume(normals, extent_for_error_bounds(c[0], c[1], c[2], c[3])) &&
+       Orientation_3()(point(0), point(1), point(2), point(3)) != POSITIVE)
       return -1;
-    return min_dihedral_angle_deg_capped(c[0], c[1], c[2], c[3], upper, cos_upper, cos_result);
+    return min_dihedral_angle_deg_capped(normals, upper, cos_upper, cos_result);
   }
 
   // smallest dihedral angle of the tetrahedra around v with v at `x`; -1 if one is not positively oriented.
