@@ -418,10 +418,12 @@ TEST(BCC_smoothing, near_input_triangles_answer_as_the_tree)
   EXPECT_EQ(checked, 5 * vertices.size());
 }
 
-// Each group's row holds exactly the triangles meeting its box, in the order of the tree's queries: the rows are
-// built from the triangles' side (each against the groups near its box), which must miss none, also on the cube
+// Each group's row holds the triangles whose bounding box meets its box, in the order of the tree's queries: the rows
+// are built from the triangles' side (each against the groups near its box), which must miss none, also on the cube
 // boundaries. The vertices sit on a lattice of the grid's own step, so that boxes and triangles touch exactly. With
-// long thin triangles across the grid, whose boxes reach many columns, the rows come from one tree query per group.
+// long thin triangles across the grid, whose boxes reach many columns, the rows come from one tree query per group,
+// which lists exactly the triangles meeting the box. Either way a row holds every triangle meeting its box, which
+// the closest points from the rows need.
 namespace {
 
 void check_near_input_rows(const bool slivers)
@@ -455,18 +457,24 @@ void check_near_input_rows(const bool slivers)
     const BI::Near_input_triangles<K> near(input, vertices, reach);
     ASSERT_GT(near.number_of_groups(), 10u);
     EXPECT_EQ(near.built_by_tree_queries(), slivers) << reach;
-    std::size_t pairs = 0;
+    std::size_t pairs = 0, extra = 0; // extra: triangles whose box meets a group's box, though they do not
     for(std::size_t g = 0; g < near.number_of_groups(); ++g)
     {
-      std::vector<std::size_t> expected;
+      std::vector<std::size_t> meeting, box_meeting;
       for(const std::size_t t : order)
+      {
         if(input.meets(near.box(g), t))
-          expected.push_back(t);
+          meeting.push_back(t);
+        if(CGAL::do_overlap(near.box(g), input.bbox_of(t)))
+          box_meeting.push_back(t);
+      }
       const std::vector<std::size_t> row(near.row_begin(g), near.row_end(g));
-      EXPECT_EQ(row, expected) << "reach " << reach << ", group " << g;
+      EXPECT_EQ(row, slivers ? meeting : box_meeting) << "reach " << reach << ", group " << g;
       pairs += row.size();
+      extra += box_meeting.size() - meeting.size();
     }
     EXPECT_GT(pairs, 200u) << reach;
+    EXPECT_GT(extra, 10u) << reach;
   }
   ASSERT_EQ(order.size(), input.number_of_triangles());
   EXPECT_TRUE(std::is_permutation(order.begin(), order.end(), boost::counting_iterator<std::size_t>(0)));
@@ -474,7 +482,7 @@ void check_near_input_rows(const bool slivers)
 
 } // namespace
 
-TEST(BCC_smoothing, near_input_triangles_rows_are_the_triangles_meeting_their_box)
+TEST(BCC_smoothing, near_input_triangles_rows_hold_the_triangles_meeting_their_box)
 {
   for(const bool slivers : {false, true})
     check_near_input_rows(slivers);

@@ -304,10 +304,10 @@ public:
 // The input triangles near the boundary vertices. The smoothing asks five or six closest-point questions a vertex,
 // each a descent of CGAL's tree from its root (about 2 microseconds, however near the answer); a short list of the
 // triangles around the vertex answers most of them. The vertices are grouped by the cube of a grid of side 2 `reach`
-// that holds their first position; a group's row holds the triangles meeting its cube widened by `reach` (its box).
-// A question at p with a point h of the input is answered from the row when the ball around p through h lies in
-// the box: every triangle as near to p as h meets the ball, so it is in the row, and the nearest of the row is the
-// nearest of all. Otherwise the tree answers, with h as its hint. At near_input_reach a group holds about one vertex
+// that holds their first position; a group's row holds the triangles meeting its cube widened by `reach` (its box),
+// and may hold others whose bounding box meets it. A question at p with a point h of the input is answered from the
+// row when the ball around p through h lies in the box: every triangle as near to p as h meets the ball, so it is in
+// the row, and the nearest of the row is the nearest of all. Otherwise the tree answers, with h as its hint. At near_input_reach a group holds about one vertex
 // (bunny00 at depth 7: 105,498 groups of 111,424 vertices).
 template <class Kernel>
 class Near_input_triangles
@@ -320,11 +320,13 @@ class Near_input_triangles
 
   using Key = std::array<std::int64_t, 3>; // a group's cube, in steps of the grid's side from its origin
 
-  // The rows of the groups of cube `keys` (increasing, each coordinate at least 0): the triangles meeting each group's
-  // box, in the tree's order. One tree query per group took 0.44-0.51 s on bunny00 at depth 7 (one thread); the rows
-  // are built from the triangles' side instead, each triangle tested against the groups of the grid columns (x, y) its
-  // box can reach, then exactly as the tree's leaves test it, unless those columns are many for the groups and the
-  // triangles (long thin triangles across the grid): then by the tree queries.
+  // The rows of the groups of cube `keys` (increasing, each coordinate at least 0), in the tree's order. One tree query
+  // per group took 0.44-0.51 s on bunny00 at depth 7 (one thread); the rows are built from the triangles' side
+  // instead: each triangle whose bounding box meets a group's box, found among the groups of the grid columns (x, y)
+  // its box can reach. The exact triangle-box test would drop a tenth of those (bunny00 at depth 6: 297,976 to
+  // 267,818) for more than the rows' extra triangles cost the queries (doc/BCC_mesh_3/smoothing.md). Unless those columns are many for the groups
+  // and the triangles (long thin triangles across the grid): then by the tree queries, which list exactly the
+  // triangles meeting each box.
   Adjacency rows(const std::vector<Key>& keys, const Coord3& origin, const double side, const double reach)
   {
     Key top{0, 0, 0}; // the largest key per coordinate
@@ -380,7 +382,7 @@ class Near_input_triangles
               const std::uint32_t* start = columns.find(column(x, y));
               for(std::size_t g = start ? *start : keys.size();
                   g < keys.size() && keys[g][0] == x && keys[g][1] == y && keys[g][2] <= r[1][2]; ++g)
-                if(keys[g][2] >= r[0][2] && do_overlap(m_boxes[g], b) && m_input.meets(m_boxes[g], t))
+                if(keys[g][2] >= r[0][2] && do_overlap(m_boxes[g], b))
                   out.push_back({std::uint32_t(g), Adjacency::checked(t)});
             }
         }
