@@ -510,11 +510,11 @@ TEST(BCC_smoothing, input_triangles_are_ordered_whatever_the_input_order)
   }
   triangles.push_back(triangles[5]);
   triangles.push_back({BI::Coord3{0, 0, 0}, BI::Coord3{1, 1, 1}, BI::Coord3{1, 0, 1}}); // the box's corners
-  const auto sorted = [](std::vector<std::array<BI::Coord3, 3> > list) {
-    for(auto& t : list)
-      std::sort(t.begin(), t.end()); // as Input_surface does first
-    BI::Input_surface<K>::sort_by_morton_code(list);
-    return list;
+  const auto sorted = [](const std::vector<std::array<BI::Coord3, 3> >& list) {
+    std::vector<std::array<BI::Coord3, 3> > result;
+    for(const std::size_t i : BI::Input_surface<K>::morton_order(list))
+      result.push_back(BI::Input_surface<K>::with_sorted_corners(list[i])); // as Input_surface stores them
+    return result;
   };
   const std::vector<std::array<BI::Coord3, 3> > expected = sorted(triangles);
   std::vector<std::array<BI::Coord3, 3> > corners_sorted = triangles;
@@ -529,6 +529,35 @@ TEST(BCC_smoothing, input_triangles_are_ordered_whatever_the_input_order)
       std::shuffle(t.begin(), t.end(), rng);
     EXPECT_EQ(sorted(listed), expected) << "round " << round;
   }
+}
+
+// The input's vertices (the pulls' candidates) are its triangles' corners, each once, increasing: a hash set then a
+// sort of the distinct ones must give what sorting all the corners and dropping the repeats gives, shared corners,
+// repeated triangles and corners equal but for the sign of a zero included.
+TEST(BCC_smoothing, input_vertices_are_the_distinct_corners_in_order)
+{
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> pick(0, 199);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<BI::Coord3> points;
+  for(int k = 0; k < 200; ++k)
+    points.push_back({k % 7 == 0 ? 0. : u(rng), k % 5 == 0 ? -0. : u(rng), u(rng)});
+  points.push_back({-0., 0., 0.5});
+  points.push_back({0., -0., 0.5});
+  std::vector<std::array<BI::Coord3, 3> > triangles;
+  for(int k = 0; k < 600; ++k)
+    triangles.push_back({points[std::size_t(pick(rng))], points[std::size_t(pick(rng))], points[std::size_t(pick(rng))]});
+  triangles.push_back(triangles[17]);
+  triangles.push_back({points[200], points[201], points[3]});
+  std::vector<BI::Coord3> expected;
+  for(const auto& t : triangles)
+    expected.insert(expected.end(), t.begin(), t.end());
+  std::sort(expected.begin(), expected.end());
+  expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+  const std::vector<BI::Coord3> distinct = BI::Input_surface<K>::distinct_corners(triangles);
+  EXPECT_EQ(distinct, expected);
+  EXPECT_EQ(BI::Input_surface<K>(triangles).vertices(), expected);
+  EXPECT_LT(distinct.size(), 202u); // some of the 202 points were never picked, and the two zeros count once
 }
 
 // The corner reach is tight: just above the centre of an equilateral triangle, whose corners are all at exactly the

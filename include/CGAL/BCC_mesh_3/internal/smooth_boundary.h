@@ -64,6 +64,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <iterator>
 #include <limits>
 #include <memory>
@@ -163,33 +164,36 @@ public:
   // every input triangle (bunny00: none at depth 5, 1 at depth 6, 53 at depth 7), which start from the tree's first
   // triangle instead. Building it cost 0.02-0.03 s, and built for a single query, at the smoothing's peak, it added
   // 7 MB to bunny00's at depth 6.
-  explicit Input_surface(std::vector<std::array<Coord3, 3> > triangles)
+  // `triangles` is read as it is, not copied: its copies and the sorted list were fresh pages, which a fault each made
+  // most of this set-up's time (doc/BCC_mesh_3/smoothing.md, "The input's order and its tree's hints").
+  explicit Input_surface(const std::vector<std::array<Coord3, 3> >& triangles)
   {
-    for(auto& t : triangles)
-      std::sort(t.begin(), t.end());
-    sort_by_morton_code(triangles);
     reserve_in_huge_pages(m_triangles, triangles.size());
-    reserve_in_huge_pages(m_vertices, 3 * triangles.size());
-    for(const auto& t : triangles)
+    for(const std::size_t i : morton_order(triangles))
     {
+      const std::array<Coord3, 3> t = with_sorted_corners(triangles[i]);
       const Triangle tr(to_point(t[0]), to_point(t[1]), to_point(t[2]));
       if(!tr.is_degenerate())
         m_triangles.push_back(tr);
-      m_vertices.insert(m_vertices.end(), t.begin(), t.end());
     }
-    std::sort(m_vertices.begin(), m_vertices.end());
-    m_vertices.erase(std::unique(m_vertices.begin(), m_vertices.end()), m_vertices.end());
+    m_vertices = distinct_corners(triangles);
     m_tree.insert(m_triangles.begin(), m_triangles.end());
     m_tree.do_not_accelerate_distance_queries();
   }
 
-  // Sorts `triangles` by the Morton code of their centroids on a 2^21 grid over their box, equal codes
-  // lexicographically: one sort of keys, where a lexicographic sort of the triangles and a stable one by code took
-  // four times as long.
-  static void sort_by_morton_code(std::vector<std::array<Coord3, 3> >& triangles)
+  static std::array<Coord3, 3> with_sorted_corners(std::array<Coord3, 3> t)
+  {
+    std::sort(t.begin(), t.end());
+    return t;
+  }
+
+  // The order of `triangles`, their corners sorted, by the Morton code of their centroids on a 2^21 grid over their
+  // box, equal codes lexicographically: one sort of keys, where a lexicographic sort of the triangles and a stable one
+  // by code took four times as long.
+  static std::vector<std::size_t> morton_order(const std::vector<std::array<Coord3, 3> >& triangles)
   {
     if(triangles.empty())
-      return;
+      return {};
     Coord3 lo = triangles[0][0], hi = lo;
     for(const auto& t : triangles)
       for(const Coord3& c : t)
@@ -210,10 +214,11 @@ public:
     std::vector<std::pair<std::uint64_t, std::size_t> > keyed(triangles.size());
     for(std::size_t i = 0; i < triangles.size(); ++i)
     {
+      const std::array<Coord3, 3> t = with_sorted_corners(triangles[i]);
       std::uint64_t code = 0;
       for(int k = 0; k < 3; ++k)
       {
-        const double c = (triangles[i][0][k] + triangles[i][1][k] + triangles[i][2][k]) / 3;
+        const double c = (t[0][k] + t[1][k] + t[2][k]) / 3;
         const double u = hi[k] > lo[k] ? (std::min)(1., (std::max)(0., (c - lo[k]) / (hi[k] - lo[k]))) : 0.;
         code |= spread(std::uint64_t(u * double((1 << 21) - 1))) << k;
       }
@@ -221,15 +226,56 @@ public:
     }
     // equal triangles are interchangeable: the index only makes the order total
     std::sort(keyed.begin(), keyed.end(), [&triangles](const auto& a, const auto& b) {
-      return a.first != b.first ? a.first < b.first
-                                : triangles[a.second] != triangles[b.second] ? triangles[a.second] < triangles[b.second]
-                                                                             : a.second < b.second;
+      if(a.first != b.first)
+        return a.first < b.first;
+      const std::array<Coord3, 3> s = with_sorted_corners(triangles[a.second]),
+                                  t = with_sorted_corners(triangles[b.second]);
+      return s != t ? s < t : a.second < b.second;
     });
-    std::vector<std::array<Coord3, 3> > sorted;
-    sorted.reserve(triangles.size());
-    for(const auto& k : keyed)
-      sorted.push_back(triangles[k.second]);
-    triangles.swap(sorted);
+    std::vector<std::size_t> order(triangles.size());
+    for(std::size_t i = 0; i < keyed.size(); ++i)
+      order[i] = keyed[i].second;
+    return order;
+  }
+
+  // The corners of `triangles`, each once, increasing. A hash set of the corners first, then a sort of the distinct
+  // ones: sorting all the corners (three a triangle, most shared by six) took 0.016 s for bunny00's 75k triangles.
+  // Equal is as `==` has it, +0 and -0 alike, as the sort and std::unique had it.
+  static std::vector<Coord3> distinct_corners(const std::vector<std::array<Coord3, 3> >& triangles)
+  {
+    const std::size_t n = 3 * triangles.size();
+    const auto corner = [&triangles](const std::size_t c) -> const Coord3& { return triangles[c / 3][c % 3]; };
+    const auto hash = [](const Coord3& p) {
+      std::uint64_t h = 0;
+      for(const double x : p)
+      {
+        std::uint64_t bits = 0;
+        if(x != 0) // both zeros hash as +0
+          std::memcpy(&bits, &x, sizeof bits);
+        h = (h ^ bits) * 0x9E3779B97F4A7C15ull;
+        h ^= h >> 32; // the product carries only upward: the high bits must reach the slot's
+      }
+      return std::size_t(h);
+    };
+    std::size_t mask = 15;
+    while(mask < 2 * n)
+      mask = 2 * mask + 1;
+    constexpr std::size_t empty = std::size_t(-1);
+    std::vector<std::size_t> slots = vector_in_huge_pages<std::size_t>(mask + 1, empty);
+    std::vector<Coord3> result;
+    for(std::size_t c = 0; c < n; ++c)
+    {
+      std::size_t h = hash(corner(c)) & mask;
+      while(slots[h] != empty && !(corner(slots[h]) == corner(c)))
+        h = (h + 1) & mask;
+      if(slots[h] == empty)
+      {
+        slots[h] = c;
+        result.push_back(corner(c));
+      }
+    }
+    std::sort(result.begin(), result.end());
+    return result;
   }
 
   static typename Kernel::Point_3 to_point(const Coord3& c) { return typename Kernel::Point_3(c[0], c[1], c[2]); }
