@@ -90,18 +90,20 @@ std::vector<std::array<Coord3, 3> > surface_triangles(const TriangleMesh& tm, Ve
   return triangles;
 }
 
-// Runs the mesher with `oracle` and fills `stats`; `oracle_s` is the time the oracle took to build.
+// Runs the mesher with `oracle` and fills `stats`; `oracle_s` is the time the oracle took to build. The oracle is
+// destroyed once the lattice is decomposed: the smoothing sees the input as its triangles only.
 template <class Oracle, class Point_3>
-void run_mesher(const Oracle& oracle, const Bbox_3& bbox, const std::vector<std::array<Coord3, 3> >& triangles,
+void run_mesher(std::optional<Oracle>& oracle, const Bbox_3& bbox, const std::vector<std::array<Coord3, 3> >& triangles,
                 const Mesher_settings& settings, double oracle_s, Statistics* stats, Tetrahedron_soup<Point_3>& soup)
 {
   Statistics mesher_stats;
   {
     // the lattice, its signs and cut points die here, before the smoothing, which then reuses their memory
-    BCC_mesher_3<Oracle> mesher(oracle, settings);
+    BCC_mesher_3<Oracle> mesher(*oracle, settings);
     mesher(bbox, triangles, soup);
     mesher_stats = mesher.statistics();
   }
+  oracle.reset();
   Real_timer smoothing_timer;
   std::size_t moves = 0;
   smoothing_timer.start();
@@ -132,11 +134,12 @@ void mesh_by_winding_number(const std::vector<InputPoint>& points, const std::ve
   coords.reserve(points.size());
   for(const InputPoint& p : points)
     coords.push_back(to_coord3(p));
-  const Winding_number_oracle oracle(coords, prepare_winding_number_soup(coords, polygons));
+  std::optional<Winding_number_oracle> oracle;
+  oracle.emplace(coords, prepare_winding_number_soup(coords, polygons));
   timer.stop();
   Bbox_3 bbox;
   std::vector<std::array<Coord3, 3> > triangles;
-  for(const Soup_triangle& t : oracle.triangles())
+  for(const Soup_triangle& t : oracle->triangles())
   {
     triangles.push_back({coords[t[0]], coords[t[1]], coords[t[2]]});
     for(const Coord3& c : triangles.back())
@@ -215,7 +218,7 @@ void mesh_triangle_mesh(const TriangleMesh& tm, VertexPointMap vpm, const GeomTr
   if(!oracle)
     build_oracle();
   timer.stop();
-  run_mesher(*oracle, Polygon_mesh_processing::bbox(tm, np), surface_triangles(tm, vpm), settings, timer.time(), stats,
+  run_mesher(oracle, Polygon_mesh_processing::bbox(tm, np), surface_triangles(tm, vpm), settings, timer.time(), stats,
              soup);
 }
 
