@@ -91,11 +91,12 @@ std::vector<std::array<Coord3, 3> > surface_triangles(const TriangleMesh& tm, Ve
 }
 
 // Runs the mesher with `oracle` and fills `stats`; `oracle_s` is the time the oracle took to build. The oracle is
-// destroyed once the lattice is decomposed: the smoothing sees the input as its triangles only.
+// destroyed once the lattice is decomposed: the smoothing sees the input as its triangles only, which it takes over.
 template <class Oracle, class Point_3>
-void run_mesher(std::optional<Oracle>& oracle, const Bbox_3& bbox, const std::vector<std::array<Coord3, 3> >& triangles,
+void run_mesher(std::optional<Oracle>& oracle, const Bbox_3& bbox, std::vector<std::array<Coord3, 3> > triangles,
                 const Mesher_settings& settings, double oracle_s, Statistics* stats, Tetrahedron_soup<Point_3>& soup)
 {
+  const std::size_t input_faces = triangles.size();
   Statistics mesher_stats;
   {
     // the lattice, its signs and cut points die here, before the smoothing, which then reuses their memory
@@ -108,12 +109,13 @@ void run_mesher(std::optional<Oracle>& oracle, const Bbox_3& bbox, const std::ve
   std::size_t moves = 0;
   smoothing_timer.start();
   if(settings.smoothing)
-    moves = smooth_boundary(soup, triangles, settings.smoothing_iterations, certified_min_dihedral_deg(settings));
+    moves = smooth_boundary(soup, std::move(triangles), settings.smoothing_iterations,
+                            certified_min_dihedral_deg(settings));
   smoothing_timer.stop();
   if(stats)
   {
     *stats = mesher_stats;
-    stats->input_faces = triangles.size();
+    stats->input_faces = input_faces;
     stats->timings_s.insert(stats->timings_s.begin(), {"oracle", oracle_s});
     if(settings.smoothing)
       stats->timings_s.emplace_back("smooth", smoothing_timer.time());
@@ -145,7 +147,7 @@ void mesh_by_winding_number(const std::vector<InputPoint>& points, const std::ve
     for(const Coord3& c : triangles.back())
       bbox += Bbox_3(c[0], c[1], c[2], c[0], c[1], c[2]);
   }
-  run_mesher(oracle, bbox, triangles, settings, timer.time(), stats, soup);
+  run_mesher(oracle, bbox, std::move(triangles), settings, timer.time(), stats, soup);
   const int inside_index = settings.domain == Domain::OUTSIDE ? 0 : inside_subdomain_index;
   if(std::find(soup.subdomain_indices.begin(), soup.subdomain_indices.end(), inside_index) ==
      soup.subdomain_indices.end())

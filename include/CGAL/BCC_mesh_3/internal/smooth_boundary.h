@@ -1329,10 +1329,12 @@ public:
 // this file), keeping the dihedral angles around every moved vertex at or above `bound_deg`; returns the
 // number of accepted moves.
 template <class Point_3>
-std::size_t smooth_boundary(Tetrahedron_soup<Point_3>& soup, const std::vector<std::array<Coord3, 3> >& input_triangles,
+std::size_t smooth_boundary(Tetrahedron_soup<Point_3>& soup, std::vector<std::array<Coord3, 3> > input_triangles,
                             const int iterations, const double bound_deg)
 {
   const Input_surface<typename Kernel_traits<Point_3>::Kernel> input(input_triangles);
+  // `input` holds them in its own order: freed now, the list's pages serve the smoothing's arrays
+  std::vector<std::array<Coord3, 3> >().swap(input_triangles);
   if(input.empty() || iterations <= 0)
     return 0;
   Boundary_smoother<Point_3> smoother(soup, bound_deg);
