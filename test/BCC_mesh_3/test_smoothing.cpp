@@ -545,8 +545,9 @@ TEST(BCC_smoothing, input_vertices_are_the_distinct_corners_in_order)
   points.push_back({-0., 0., 0.5});
   points.push_back({0., -0., 0.5});
   std::vector<std::array<BI::Coord3, 3> > triangles;
+  const auto any = [&]() { return points[std::size_t(pick(rng))]; };
   for(int k = 0; k < 600; ++k)
-    triangles.push_back({points[std::size_t(pick(rng))], points[std::size_t(pick(rng))], points[std::size_t(pick(rng))]});
+    triangles.push_back({any(), any(), any()});
   triangles.push_back(triangles[17]);
   triangles.push_back({points[200], points[201], points[3]});
   std::vector<BI::Coord3> expected;

@@ -353,8 +353,8 @@ public:
 // that holds their first position; a group's row holds the triangles meeting its cube widened by `reach` (its box),
 // and may hold others whose bounding box meets it. A question at p with a point h of the input is answered from the
 // row when the ball around p through h lies in the box: every triangle as near to p as h meets the ball, so it is in
-// the row, and the nearest of the row is the nearest of all. Otherwise the tree answers, with h as its hint. At near_input_reach a group holds about one vertex
-// (bunny00 at depth 7: 105,498 groups of 111,424 vertices).
+// the row, and the nearest of the row is the nearest of all. Otherwise the tree answers, with h as its hint. At
+// near_input_reach a group holds about one vertex (bunny00 at depth 7: 105,498 groups of 111,424 vertices).
 template <class Kernel>
 class Near_input_triangles
 {
@@ -370,9 +370,9 @@ class Near_input_triangles
   // per group took 0.44-0.51 s on bunny00 at depth 7 (one thread); the rows are built from the triangles' side
   // instead: each triangle whose bounding box meets a group's box, found among the groups of the grid columns (x, y)
   // its box can reach. The exact triangle-box test would drop a tenth of those (bunny00 at depth 6: 297,976 to
-  // 267,818) for more than the rows' extra triangles cost the queries (doc/BCC_mesh_3/smoothing.md). Unless those columns are many for the groups
-  // and the triangles (long thin triangles across the grid): then by the tree queries, which list exactly the
-  // triangles meeting each box.
+  // 267,818) for more than the rows' extra triangles cost the queries (doc/BCC_mesh_3/smoothing.md). Unless those
+  // columns are many for the groups and the triangles (long thin triangles across the grid): then by the tree
+  // queries, which list exactly the triangles meeting each box.
   Adjacency rows(const std::vector<Key>& keys, const Coord3& origin, const double side, const double reach)
   {
     Key top{0, 0, 0}; // the largest key per coordinate
