@@ -304,6 +304,9 @@ void mesh_polygon_soup(const PointRange& points, const PolygonRange& polygons, c
     using GT = typename GetGeomTraits<Mesh, NamedParameters>::type;
     Mesh sm;
     Polygon_mesh_processing::polygon_soup_to_polygon_mesh(pts, polys, sm);
+    // the mesh holds them now: freed, their pages serve the pipeline (bunny00: 75k small vectors, 7 MB)
+    std::vector<Input_point>().swap(pts);
+    std::vector<std::vector<std::size_t> >().swap(polys);
     const GT gt = parameters::choose_parameter<GT>(parameters::get_parameter(np, internal_np::geom_traits));
     mesh_triangle_mesh(sm, sm.points(), gt, settings, inside_test_of(np), statistics_of(np), soup);
   }
