@@ -20,6 +20,7 @@
 #include <array>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -350,26 +351,36 @@ TEST(Soup_reader, text_lines_split_tokens_and_count_lines)
 {
   namespace RD = BCC::IO::read_detail;
   const std::string text = "# header comment\r\nOFF\t# kind\r\n\r\n  4 4\f0 \v\n1.5e2 -0 x#y z\n#\nlast";
-  const RD::Text_lines lines(text, true, "OFF");
-  const std::vector<std::vector<std::string> > expected = {{"OFF"}, {"4", "4", "0"}, {"1.5e2", "-0", "x"}, {"last"}};
-  ASSERT_EQ(lines.size(), expected.size());
-  EXPECT_EQ(lines.numbers, (std::vector<std::size_t>{2, 4, 5, 7}));
-  for(std::size_t l = 0; l < lines.size(); ++l)
-  {
-    const RD::Text_lines::Line t = lines[l];
-    ASSERT_EQ(t.size(), expected[l].size()) << "line " << l;
-    for(std::size_t k = 0; k < t.size(); ++k)
+  const auto read_all = [&text](bool hash_comments, std::size_t first_line_number) {
+    RD::Text_lines lines(text, hash_comments, "OFF", first_line_number);
+    std::vector<std::pair<std::size_t, std::vector<std::string> > > read;
+    while(lines.next())
     {
-      EXPECT_EQ(std::string(t[k]), expected[l][k]);
-      EXPECT_TRUE(t[k].data() >= text.data() && t[k].data() + t[k].size() <= text.data() + text.size());
+      read.push_back({lines.number(), {}});
+      for(const std::string_view& token : lines)
+      {
+        EXPECT_TRUE(token.data() >= text.data() && token.data() + token.size() <= text.data() + text.size());
+        read.back().second.emplace_back(token);
+      }
+      EXPECT_EQ(read.back().second.size(), lines.size());
     }
-  }
-  const RD::Text_lines kept(text, false, "STL"); // '#' is a token character then
+    EXPECT_FALSE(lines.next()) << "a line after the end";
+    return read;
+  };
+  typedef std::vector<std::string> Tokens;
+  EXPECT_EQ(read_all(true, 1), (std::vector<std::pair<std::size_t, Tokens> >{
+                                 {2, {"OFF"}}, {4, {"4", "4", "0"}}, {5, {"1.5e2", "-0", "x"}}, {7, {"last"}}}));
+  // '#' is a token character without comments; numbering may start elsewhere (PLY data after its header)
+  const auto kept = read_all(false, 10);
   ASSERT_EQ(kept.size(), 6u);
-  EXPECT_EQ(std::string(kept[3][2]), "x#y");
+  EXPECT_EQ(kept[0], (std::pair<std::size_t, Tokens>{10, {"#", "header", "comment"}}));
+  EXPECT_EQ(kept[3], (std::pair<std::size_t, Tokens>{14, {"1.5e2", "-0", "x#y", "z"}}));
+  EXPECT_EQ(kept[5], (std::pair<std::size_t, Tokens>{16, {"last"}}));
   try
   {
-    RD::Text_lines("OFF\n1 2\x01\n", true, "OFF");
+    RD::Text_lines lines("OFF\n1 2\x01\n", true, "OFF");
+    while(lines.next())
+      ;
     ADD_FAILURE() << "a control byte was accepted";
   }
   catch(const RD::Failure& f)
@@ -379,21 +390,28 @@ TEST(Soup_reader, text_lines_split_tokens_and_count_lines)
 }
 
 // A number that does not parse names its line, found from the lines' numbers (comments and empty lines count).
-TEST(Soup_reader, off_errors_name_the_line)
+// What read_detail's reader `read` says of `text`: its problem, or "read".
+template <class Read>
+std::string reading_problem(Read read, const std::string& text)
 {
   namespace RD = BCC::IO::read_detail;
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t> > polygons;
+  try
+  {
+    read(text, points, polygons);
+  }
+  catch(const RD::Failure& f)
+  {
+    return f.problem;
+  }
+  return std::string("read");
+}
+
+TEST(Soup_reader, off_errors_name_the_line)
+{
   const auto problem = [](const std::string& text) {
-    std::vector<Point> points;
-    std::vector<std::vector<std::size_t> > polygons;
-    try
-    {
-      RD::read_off(text, points, polygons);
-    }
-    catch(const RD::Failure& f)
-    {
-      return f.problem;
-    }
-    return std::string("read");
+    return reading_problem(BCC::IO::read_detail::read_off<Point>, text);
   };
   const std::string head = "OFF\n# c\n4 1 0\n0 0 0\n\n1 0 0\n";
   EXPECT_EQ(problem(head + "0 1 q\n0 0 1\n3 0 1 2\n"), "line 7: 'q' is not a number");
@@ -401,4 +419,38 @@ TEST(Soup_reader, off_errors_name_the_line)
   EXPECT_EQ(problem(head + "0 1 0\n0 0 1\n3 0 1 2 x\n"), "line 9: 'x' is not a number");
   EXPECT_EQ(problem(head + "0 1 1e300\n0 0 1\n3 0 1 2\n"), "line 7: coordinate 1e+300 larger than 1e100 in magnitude");
   EXPECT_EQ(problem(head + "0 1 0\n0 0 1\n3 0 1 2\n"), "read");
+  EXPECT_EQ(problem(head + "0 1 0\n0 0 1\n3 0 1 2\n# end\n\n3 0 1 2\n"),
+            "line 12: unexpected data after the last face");
+  EXPECT_EQ(problem(head + "0 1 0\n# c\n"), "truncated: the header announces 4 vertices and 1 faces, the file has 3 "
+                                             "data lines");
+  EXPECT_EQ(problem(head + "0 1 0\n0 0 1\n"), "truncated: the header announces 4 vertices and 1 faces, the file has 4 "
+                                               "data lines");
+}
+
+// A PLY value's problem names the line it is on (ASCII) or its first byte (binary), also where a value starts a line.
+TEST(Soup_reader, ply_errors_name_the_value)
+{
+  const auto problem = [](const std::string& text) {
+    return reading_problem(BCC::IO::read_detail::read_ply<Point>, text);
+  };
+  const std::string ascii = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                            "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  EXPECT_EQ(problem(ascii + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "read");
+  EXPECT_EQ(problem(ascii + "0 0 0\n1e300 0 0\n0 1 0\n3 0 1 2\n"),
+            "line 11: coordinate 1e+300 larger than 1e100 in magnitude");
+  EXPECT_EQ(problem(ascii + "0 0 0\n1 0 0\n0 1 0\n3\n0 1 9\n"), "line 14: face 0 uses vertex 9 but there are 3 vertices");
+  EXPECT_EQ(problem(ascii + "0 0 0\n1 0 0\n0 1 0\n2 0 1\n"), "line 13: face 0 has 2 vertices (at least 3 needed)");
+  EXPECT_EQ(problem(ascii + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n\n7\n"), "line 15: unexpected data after the last element");
+  EXPECT_EQ(problem(ascii + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2 7\n"), "line 13: unexpected data after the last element");
+  EXPECT_EQ(problem(ascii + "0 0 0\n1 0 0\n0 1 0\n3 0 1\n"),
+            "truncated: the data ends before all elements announced in the header");
+  // binary: three float vertices (12 bytes each) after the header, the second one's x infinite, then the face
+  const std::string binary = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+                             "property float y\nproperty float z\nelement face 1\n"
+                             "property list uchar int vertex_indices\nend_header\n";
+  std::string data(36 + 1 + 12, '\0');
+  const float infinite = std::numeric_limits<float>::infinity();
+  std::memcpy(&data[12], &infinite, 4);
+  data[36] = 3;
+  EXPECT_EQ(problem(binary + data), "byte " + std::to_string(binary.size() + 12) + ": non-finite coordinate");
 }

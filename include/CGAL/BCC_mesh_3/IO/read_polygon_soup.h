@@ -124,81 +124,78 @@ inline long long parse_integer(std::string_view token, const Position& where, co
   return parse_whole<long long>(token, where, what);
 }
 
-// The text of a file split into lines (LF or CRLF), comments from '#' removed when `hash_comments`; the lines that
-// hold tokens, each token a view into the text (which must outlive them), all of them in one array: a vector of
-// strings per line made three fifths of reading bunny00.off.
-// Bytes that no text file holds (NUL and other control characters) are rejected.
+// The lines of a text that hold tokens, one after another (LF or CRLF ends), comments from '#' removed when
+// `hash_comments`; each token of the current line is a view into the text (which must outlive the reader).
+// Bytes that no text file holds (NUL and other control characters) are rejected. Read as a stream, a file's tokens
+// never fill an array of their own: one for all of bunny00.off (415k tokens) and its growth was a third of reading
+// it, most of that in page faults.
 class Text_lines
 {
-  std::vector<std::string_view> m_tokens; // line after line
-  std::vector<std::size_t> m_first;       // the index of each line's first token, then the number of tokens
+  std::string_view m_text;
+  std::size_t m_pos = 0;
+  std::size_t m_next_number;                // of the line that starts at m_pos
+  std::size_t m_number = 0;                 // of the current line
+  bool m_hash_comments;
+  const char* m_format;
+  std::vector<std::string_view> m_tokens;   // of the current line
 
 public:
-  std::vector<std::size_t> numbers; // the line number of each entry (empty lines skipped)
+  Text_lines(std::string_view text, bool hash_comments, const char* format, std::size_t first_line_number = 1)
+    : m_text(text), m_next_number(first_line_number), m_hash_comments(hash_comments), m_format(format) {}
 
-  // the tokens of a line
-  struct Line
+  // Moves to the next line that holds a token; false, with no current line, at the end of the text.
+  bool next()
   {
-    const std::string_view* first;
-    std::size_t count;
-    std::size_t size() const { return count; }
-    const std::string_view& operator[](std::size_t i) const { return first[i]; }
-    const std::string_view* begin() const { return first; }
-    const std::string_view* end() const { return first + count; }
-  };
+    m_tokens.clear();
+    while(m_tokens.empty() && m_pos < m_text.size())
+      read_line();
+    return !m_tokens.empty();
+  }
 
-  Text_lines(std::string_view text, bool hash_comments, const char* format)
+  // the number of the current line (comments and empty lines counted)
+  std::size_t number() const { return m_number; }
+  std::size_t size() const { return m_tokens.size(); }
+  const std::string_view& operator[](std::size_t i) const { return m_tokens[i]; }
+  const std::string_view* begin() const { return m_tokens.data(); }
+  const std::string_view* end() const { return m_tokens.data() + m_tokens.size(); }
+
+private:
+  void read_line()
   {
-    std::size_t line = 1, start = 0, line_first = 0;
+    m_number = m_next_number++;
+    std::size_t start = 0;
     bool in_token = false, in_comment = false;
     const auto end_token = [&](const std::size_t at) {
       if(in_token)
-        m_tokens.emplace_back(text.data() + start, at - start);
+        m_tokens.emplace_back(m_text.data() + start, at - start);
       in_token = false;
     };
-    const auto end_line = [&](const std::size_t at) {
-      end_token(at);
-      if(m_tokens.size() > line_first)
-      {
-        m_first.push_back(line_first);
-        numbers.push_back(line);
-      }
-      line_first = m_tokens.size();
-      in_comment = false;
-    };
-    for(std::size_t i = 0; i < text.size(); ++i)
+    for(; m_pos < m_text.size(); ++m_pos)
     {
-      const unsigned char c = static_cast<unsigned char>(text[i]);
+      const unsigned char c = static_cast<unsigned char>(m_text[m_pos]);
       if(c == '\n')
-      {
-        end_line(i);
-        ++line;
-        continue;
-      }
+        break;
       if(c < 0x20 && c != '\t' && c != '\r' && c != '\f' && c != '\v')
-        fail(at_line(line) + "binary data (byte " + std::to_string(int(c)) + "): not a text " + format + " file");
+        fail(at_line(m_number) + "binary data (byte " + std::to_string(int(c)) + "): not a text " + m_format + " file");
       if(in_comment)
         continue;
-      if(hash_comments && c == '#')
+      if(m_hash_comments && c == '#')
       {
-        end_token(i);
+        end_token(m_pos);
         in_comment = true;
       }
       else if(c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v')
-        end_token(i);
+        end_token(m_pos);
       else if(!in_token)
       {
         in_token = true;
-        start = i;
+        start = m_pos;
       }
     }
-    end_line(text.size());
-    m_first.push_back(m_tokens.size());
+    end_token(m_pos);
+    if(m_pos < m_text.size())
+      ++m_pos; // past the '\n'
   }
-
-  std::size_t size() const { return numbers.size(); }
-  bool empty() const { return numbers.empty(); }
-  Line operator[](const std::size_t l) const { return {m_tokens.data() + m_first[l], m_first[l + 1] - m_first[l]}; }
 };
 
 template <class Point>
@@ -218,11 +215,10 @@ inline void check_count(std::uint64_t count, std::uint64_t min_bytes, std::uint6
 template <class Point>
 void read_off(const std::string& text, std::vector<Point>& points, std::vector<std::vector<std::size_t> >& polygons)
 {
-  const Text_lines lines(text, true, "OFF");
-  if(lines.empty())
+  Text_lines t(text, true, "OFF");
+  if(!t.next())
     fail("empty file");
-  std::size_t l = 0;
-  std::vector<std::string_view> header(lines[0].begin(), lines[0].end());
+  std::vector<std::string_view> header(t.begin(), t.end());
   const std::string keyword(header[0]);
   // OFF, with optional prefixes C (colours), N (normals), ST (texture), 4 (homogeneous) we do not support.
   std::string core = keyword;
@@ -233,19 +229,17 @@ void read_off(const std::string& text, std::vector<Point>& points, std::vector<s
   if(core == "4OFF" || core == "nOFF")
     fail("'" + keyword + "' (homogeneous or n-dimensional OFF) is not supported");
   if(core != "OFF")
-    fail(at_line(lines.numbers[0]) + "wrong header '" + keyword + "' (expected OFF, COFF, NOFF, ...)");
+    fail(at_line(t.number()) + "wrong header '" + keyword + "' (expected OFF, COFF, NOFF, ...)");
   if(header.size() > 1 && header[1] == "BINARY")
     fail("binary OFF is not supported");
   header.erase(header.begin());
-  ++l;
   if(header.empty())
   {
-    if(l == lines.size())
+    if(!t.next())
       fail("truncated: no vertex, face and edge counts");
-    header.assign(lines[l].begin(), lines[l].end());
-    ++l;
+    header.assign(t.begin(), t.end());
   }
-  const Position where{lines.numbers[l - 1]};
+  const Position where{t.number()};
   if(header.size() < 2)
     fail(where + "expected the vertex, face and edge counts");
   const std::uint64_t nv = parse_count(header[0], where, "vertex count");
@@ -253,16 +247,18 @@ void read_off(const std::string& text, std::vector<Point>& points, std::vector<s
   // every vertex takes at least 6 bytes ("0 0 0\n"), every face 8 ("3 0 1 2\n")
   check_count(nv, 6, text.size(), "vertices");
   check_count(nf, 8, text.size(), "faces");
-  if(lines.size() - l < nv + nf)
-    fail("truncated: the header announces " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
-         " faces, the file has " + std::to_string(lines.size() - l) + " data lines");
+  const auto next_data_line = [&](const std::uint64_t read) {
+    if(!t.next())
+      fail("truncated: the header announces " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+           " faces, the file has " + std::to_string(read) + " data lines");
+  };
   const std::size_t first = points.size();
   points.reserve(first + nv);
   const std::size_t extra = (normals ? 3 : 0) + (texture ? 2 : 0);
-  for(std::uint64_t i = 0; i < nv; ++i, ++l)
+  for(std::uint64_t i = 0; i < nv; ++i)
   {
-    const Text_lines::Line t = lines[l];
-    const Position w{lines.numbers[l]};
+    next_data_line(i);
+    const Position w{t.number()};
     if(t.size() < 3 + extra)
       fail(w + "vertex " + std::to_string(i) + " has " + std::to_string(t.size()) + " numbers, expected at least " +
            std::to_string(3 + extra));
@@ -274,10 +270,10 @@ void read_off(const std::string& text, std::vector<Point>& points, std::vector<s
       parse_coordinate(t[k], w); // normals, texture coordinates and colours must be numbers too
   }
   polygons.reserve(polygons.size() + nf);
-  for(std::uint64_t f = 0; f < nf; ++f, ++l)
+  for(std::uint64_t f = 0; f < nf; ++f)
   {
-    const Text_lines::Line t = lines[l];
-    const Position w{lines.numbers[l]};
+    next_data_line(nv + f);
+    const Position w{t.number()};
     const std::uint64_t n = parse_count(t[0], w, "face size");
     if(n < 3)
       fail(w + "face " + std::to_string(f) + " has " + std::to_string(n) + " vertices (at least 3 needed)");
@@ -298,19 +294,18 @@ void read_off(const std::string& text, std::vector<Point>& points, std::vector<s
       parse_coordinate(t[k], w); // a face colour
     polygons.push_back(std::move(poly));
   }
-  if(l != lines.size())
-    fail(at_line(lines.numbers[l]) + "unexpected data after the last face");
+  if(t.next())
+    fail(at_line(t.number()) + "unexpected data after the last face");
 }
 
 template <class Point>
 void read_obj(const std::string& text, std::vector<Point>& points, std::vector<std::vector<std::size_t> >& polygons)
 {
-  const Text_lines lines(text, true, "OBJ");
+  Text_lines t(text, true, "OBJ");
   const std::size_t first = points.size();
-  for(std::size_t l = 0; l < lines.size(); ++l)
+  while(t.next())
   {
-    const Text_lines::Line t = lines[l];
-    const Position w{lines.numbers[l]};
+    const Position w{t.number()};
     if(t[0] == "v")
     {
       if(t.size() != 4 && t.size() != 5 && t.size() != 7)
@@ -407,17 +402,15 @@ void read_stl(const std::string& text, std::vector<Point>& points, std::vector<s
   if(text.compare(0, 5, "solid") != 0)
     fail("neither ASCII STL (no 'solid' at the start) nor binary STL (" + std::to_string(text.size()) +
          " bytes do not match 84 + 50 * the triangle count)");
-  const Text_lines lines(text, false, "STL");
+  Text_lines t(text, false, "STL");
+  t.next(); // solid [name]
   std::vector<std::size_t> poly;
   bool in_facet = false, ended = false;
-  for(std::size_t l = 0; l < lines.size(); ++l)
+  while(t.next())
   {
-    const Text_lines::Line t = lines[l];
-    const Position w{lines.numbers[l]};
+    const Position w{t.number()};
     if(ended)
       fail(w + "data after 'endsolid'");
-    if(l == 0)
-      continue; // solid [name]
     if(t[0] == "facet")
     {
       if(in_facet)
@@ -475,47 +468,42 @@ struct Ply_element
 class Ply_reader
 {
   const std::string& m_text;
-  std::size_t m_pos;
-  int m_format; // 0 ascii, 1 little endian, 2 big endian
-  std::vector<std::string_view> m_line; // views into m_text
+  std::size_t m_pos;  // binary: the next byte
+  int m_format;       // 0 ascii, 1 little endian, 2 big endian
+  Text_lines m_lines; // ascii: the data's lines
   std::size_t m_token = 0;
-  std::size_t m_line_number;
+  Position m_where{0};
 
   std::string_view next_token()
   {
-    while(m_token == m_line.size())
+    while(m_token == m_lines.size())
     {
-      if(m_pos >= m_text.size())
+      if(!m_lines.next())
         fail("truncated: the data ends before all elements announced in the header");
-      const std::size_t end = m_text.find('\n', m_pos);
-      const std::string_view line =
-        std::string_view(m_text).substr(m_pos, end == std::string::npos ? std::string::npos : end - m_pos);
-      m_pos = end == std::string::npos ? m_text.size() : end + 1;
-      ++m_line_number;
-      const Text_lines parsed(line, false, "PLY");
-      m_line.clear();
-      if(!parsed.empty())
-        m_line.assign(parsed[0].begin(), parsed[0].end());
       m_token = 0;
     }
-    return m_line[m_token++];
+    return m_lines[m_token++];
   }
 
 public:
-  Ply_reader(const std::string& text, std::size_t pos, int format, std::size_t line_number)
-    : m_text(text), m_pos(pos), m_format(format), m_line_number(line_number) {}
+  // The data start at byte `pos` of `text`, on line `first_line_number`.
+  Ply_reader(const std::string& text, std::size_t pos, int format, std::size_t first_line_number)
+    : m_text(text), m_pos(pos), m_format(format),
+      m_lines(std::string_view(text).substr(pos), false, "PLY", first_line_number) {}
 
-  Position where() const { return m_format == 0 ? Position{m_line_number} : Position{m_pos, "byte"}; }
+  // where the last value read is
+  Position where() const { return m_where; }
 
   double read(const std::string& type)
   {
     if(m_format == 0)
     {
       const std::string_view t = next_token();
-      const Position w = where();
+      m_where = Position{m_lines.number()};
       return (type == "float" || type == "float32" || type == "double" || type == "float64")
-               ? parse_coordinate(t, w) : double(parse_integer(t, w, "integer"));
+               ? parse_coordinate(t, m_where) : double(parse_integer(t, m_where, "integer"));
     }
+    m_where = Position{m_pos, "byte"};
     const int size = ply_type_size(type);
     if(m_pos + std::size_t(size) > m_text.size())
       fail("truncated: the binary data ends before all elements announced in the header");
@@ -535,15 +523,12 @@ public:
     return double(u);
   }
 
-  void finish() const
+  void finish()
   {
     if(m_format == 0)
     {
-      if(m_token != m_line.size())
-        fail(where() + "unexpected data after the last element");
-      const Text_lines rest(std::string_view(m_text).substr(m_pos), false, "PLY");
-      if(!rest.empty())
-        fail("unexpected data after the last element");
+      if(m_token != m_lines.size() || m_lines.next())
+        fail(at_line(m_lines.number()) + "unexpected data after the last element");
     }
     else if(m_pos != m_text.size())
       fail("unexpected " + std::to_string(m_text.size() - m_pos) + " bytes after the last element");
@@ -562,13 +547,13 @@ void read_ply(const std::string& text, std::vector<Point>& points, std::vector<s
     fail("no 'end_header' in the first 100000 bytes");
   std::size_t data = text.find('\n', header_end);
   data = data == std::string::npos ? text.size() : data + 1;
-  const Text_lines header(std::string_view(text).substr(0, data), false, "PLY");
+  Text_lines t(std::string_view(text).substr(0, data), false, "PLY");
+  t.next(); // ply
   int format = -1;
   std::vector<Ply_element> elements;
-  for(std::size_t l = 1; l < header.size(); ++l)
+  while(t.next())
   {
-    const Text_lines::Line t = header[l];
-    const Position w{header.numbers[l]};
+    const Position w{t.number()};
     if(t[0] == "format")
     {
       if(t.size() != 3 || t[2] != "1.0")
@@ -616,7 +601,7 @@ void read_ply(const std::string& text, std::vector<Point>& points, std::vector<s
     check_count(e.count, format == 0 ? 2 * (std::max<std::uint64_t>)(1, e.properties.size()) : (std::max<std::uint64_t>)(1, bytes),
                 available, (e.name + " elements").c_str());
   }
-  Ply_reader reader(text, data, format, header.numbers.empty() ? 1 : header.numbers.back());
+  Ply_reader reader(text, data, format, std::size_t(1 + std::count(text.begin(), text.begin() + std::ptrdiff_t(data), '\n')));
   const std::size_t first = points.size();
   std::uint64_t vertex_count = 0;
   bool has_faces = false;
@@ -651,14 +636,13 @@ void read_ply(const std::string& text, std::vector<Point>& points, std::vector<s
       {
         if(p.count_type.empty())
         {
-          const Position w = reader.where();
           const double x = reader.read(p.type);
           if(is_vertex && (p.name == "x" || p.name == "y" || p.name == "z"))
-            c[std::size_t(p.name[0] - 'x')] = checked_coordinate(x, w);
+            c[std::size_t(p.name[0] - 'x')] = checked_coordinate(x, reader.where());
           continue;
         }
-        const Position w = reader.where();
         const double n = reader.read(p.count_type);
+        const Position w = reader.where();
         if(!(n >= 0) || n > double(available))
           fail(w + "list length " + number_text(n) + " out of range");
         const bool indices = is_face && (p.name == "vertex_indices" || p.name == "vertex_index");
@@ -667,8 +651,8 @@ void read_ply(const std::string& text, std::vector<Point>& points, std::vector<s
         std::vector<std::size_t> poly;
         for(std::uint64_t k = 0; k < std::uint64_t(n); ++k)
         {
-          const Position wk = reader.where();
           const double v = reader.read(p.type);
+          const Position wk = reader.where();
           if(indices)
           {
             if(!(v >= 0) || v >= double(vertex_count) || v != std::floor(v))
@@ -723,11 +707,23 @@ void read_polygon_soup(const std::string& file, std::vector<Point>& points,
   std::ifstream in(file, std::ios::binary);
   if(!in)
     throw Read_error(file, std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
+  // read into a string of the file's size: a string stream grows by doubling, and its str() copies the text again
+  std::string text;
+  try
+  {
+    const std::uintmax_t size = fs::file_size(file, ec);
+    if(!ec)
+      text.reserve(std::size_t(size));
+    char chunk[1 << 16];
+    while(in.read(chunk, sizeof chunk) || in.gcount() > 0)
+      text.append(chunk, std::size_t(in.gcount()));
+  }
+  catch(const std::bad_alloc&)
+  {
+    throw Read_error(file, "out of memory while reading");
+  }
   if(in.bad())
     throw Read_error(file, "read error");
-  const std::string text = buffer.str();
   if(text.empty())
     throw Read_error(file, "empty file");
   try
