@@ -269,9 +269,9 @@ void mesh_triangle_mesh(const TriangleMesh& tm, const NamedParameters& np, Tetra
   frame.to_input(soup);
 }
 
-// A polygon soup is repaired and oriented with CGAL's soup functions; if it then is a polygon mesh it
-// goes the way of a mesh (mesh_triangle_mesh), otherwise (non-manifold, not orientable) the winding
-// number's, unless Inside_test::EXACT_SIDE_OF_TRIANGLE_MESH is forced. A soup that is a polygon mesh
+// A polygon soup is repaired (where that changes something) and oriented with CGAL's soup functions; if it then
+// is a polygon mesh it goes the way of a mesh (mesh_triangle_mesh), otherwise (non-manifold, not orientable) the
+// winding number's, unless Inside_test::EXACT_SIDE_OF_TRIANGLE_MESH is forced. A soup that is a polygon mesh
 // once repaired is consistently oriented already: orienting it would change nothing and cost as much as
 // the check. The mesh is made in the repaired soup's local frame (local_frame.h).
 template <class PointRange, class PolygonRange, class NamedParameters, class Point_3>
@@ -284,15 +284,16 @@ void mesh_polygon_soup(const PointRange& points, const PolygonRange& polygons, c
   polys.reserve(polygons.size());
   for(const auto& p : polygons)
     polys.emplace_back(p.begin(), p.end());
-  Polygon_mesh_processing::repair_polygon_soup(pts, polys);
+  bool repaired;
+  const bool repaired_is_mesh = repair_polygon_soup_into_polygon_mesh(pts, polys, repaired);
   if(polys.empty())
     throw std::invalid_argument("the input surface has no valid faces");
   const Local_frame frame(pts, [](const Input_point& p) -> const Input_point& { return p; });
   for(Input_point& p : pts)
     p = frame.to_local(p);
   const Mesher_settings settings = mesher_settings(np, frame);
-  const auto is_mesh = [&polys]() { return is_polygon_soup_a_polygon_mesh(polys); };
-  if(!is_mesh() && (!Polygon_mesh_processing::orient_polygon_soup(pts, polys) || !is_mesh()))
+  if(!repaired_is_mesh &&
+     (!Polygon_mesh_processing::orient_polygon_soup(pts, polys) || !is_polygon_soup_a_polygon_mesh(polys)))
   {
     if(inside_test_of(np) == Inside_test::EXACT_SIDE_OF_TRIANGLE_MESH)
       throw std::invalid_argument("the input surface is not a closed, orientable 2-manifold");

@@ -351,6 +351,65 @@ TEST(Robust_input, Polygon_mesh_check_agrees_with_CGAL)
   }
 }
 
+// repair_polygon_soup_into_polygon_mesh() skips CGAL's repair only where the repair changes nothing: on every soup
+// it gives the points and polygons repair_polygon_soup() gives and says whether they form a polygon mesh; it skips
+// the repair on clean soups and runs it on each kind of soup the repair changes (a repeated point, -0 against +0
+// included, an unused point, a face twice in either orientation, a short polygon, a pinched one, a non-manifold edge).
+TEST(Robust_input, Repair_skipped_only_where_it_changes_nothing)
+{
+  const Soup& elephant = base_mesh();
+  const auto with_point = [](Soup s, const Point& p) {
+    s.points.push_back(p);
+    return s;
+  };
+  const auto with_polygon = [](Soup s, const Polygon& p) {
+    s.polygons.push_back(p);
+    return s;
+  };
+  const Soup tetrahedron{{Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(0, 0, 1)},
+                         {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}};
+  // the tetrahedron's point 3 again, as a fifth point, used by a copy of face {0, 1, 3}: a repeated point
+  Soup repeated_point = with_point(tetrahedron, Point(0, 0, 1));
+  repeated_point.polygons[1] = {0, 1, 4};
+  // point (0, 0, 0) written with -0: equal to +0, merged by the repair
+  Soup negative_zero = with_point(tetrahedron, Point(-0.0, 0, 0));
+  negative_zero.polygons[0] = {4, 2, 1};
+  Soup pillow{{Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0)}, {{0, 1, 2}, {0, 2, 1}}};
+  const struct
+  {
+    const char* what;
+    Soup soup;
+    bool skipped;
+  } cases[] = {
+    {"tetrahedron", tetrahedron, true},
+    {"elephant", elephant, true},
+    {"elephant, one face removed", {elephant.points, {elephant.polygons.begin() + 1, elephant.polygons.end()}}, true},
+    {"a point repeated", repeated_point, false},
+    {"a point repeated as -0", negative_zero, false},
+    {"an unused point", with_point(tetrahedron, Point(5, 5, 5)), false},
+    {"a face twice", with_polygon(tetrahedron, {0, 2, 1}), false},
+    {"a face twice, the second flipped", with_polygon(tetrahedron, {0, 1, 2}), false},
+    {"two triangles on the same vertices, opposite (a pillow)", pillow, false},
+    {"a polygon of two vertices", with_polygon(tetrahedron, {0, 1}), false},
+    {"a polygon with a vertex twice (pinched)", with_polygon(tetrahedron, {1, 2, 3, 2}), false},
+    {"an edge of three faces", with_polygon(with_point(tetrahedron, Point(1, 1, 1)), {0, 1, 4}), false},
+  };
+  for(const auto& c : cases)
+  {
+    Soup expected = c.soup, got = c.soup;
+    PMP::repair_polygon_soup(expected.points, expected.polygons);
+    bool repaired = false;
+    const bool is_mesh = BCC::internal::repair_polygon_soup_into_polygon_mesh(got.points, got.polygons, repaired);
+    EXPECT_EQ(repaired, !c.skipped) << c.what;
+    EXPECT_EQ(got.points, expected.points) << c.what;
+    EXPECT_EQ(got.polygons, expected.polygons) << c.what;
+    EXPECT_EQ(is_mesh, PMP::is_polygon_soup_a_polygon_mesh(expected.polygons)) << c.what;
+  }
+  EXPECT_FALSE(BCC::internal::has_polygons_on_the_same_vertices(elephant.polygons));
+  EXPECT_TRUE(BCC::internal::has_polygons_on_the_same_vertices(std::vector<Polygon>{{0, 1, 2, 3}, {1, 5, 2}, {3, 2, 0, 1}}));
+  EXPECT_FALSE(BCC::internal::has_polygons_on_the_same_vertices(std::vector<Polygon>{{0, 1, 2, 3}, {0, 1, 2}}));
+}
+
 // A fin of two triangles on an edge pointing inward (a non-manifold edge), and a small tetrahedron
 // outside touching one vertex (a non-manifold vertex).
 TEST(Robust_input, Non_manifold_edges_and_vertices)

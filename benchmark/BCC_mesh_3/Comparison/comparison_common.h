@@ -135,10 +135,10 @@ inline bool load_input(const std::string& path, Input& in, std::string& error)
     error = "no polygons in " + path;
     return false;
   }
-  PMP::repair_polygon_soup(in.points, in.polygons);
-  // A soup that already is a polygon mesh is consistently oriented: orienting it would change nothing and cost
-  // bunny00 0.25 s, as much as its reading. The library's soup path takes the same shortcut.
-  if(!CGAL::BCC_mesh_3::internal::is_polygon_soup_a_polygon_mesh(in.polygons))
+  // The library's soup path: the repair skipped where it changes nothing, the orientation where the repaired soup
+  // is a polygon mesh (consistently oriented then: orienting it would cost bunny00 0.25 s, as much as its reading).
+  bool repaired;
+  if(!CGAL::BCC_mesh_3::internal::repair_polygon_soup_into_polygon_mesh(in.points, in.polygons, repaired))
     PMP::orient_polygon_soup(in.points, in.polygons);
   PMP::polygon_soup_to_polygon_mesh(in.points, in.polygons, in.mesh);
   if(!CGAL::is_triangle_mesh(in.mesh))

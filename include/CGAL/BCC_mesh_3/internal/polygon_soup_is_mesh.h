@@ -6,17 +6,24 @@
 #ifndef CGAL_BCC_MESH_3_INTERNAL_POLYGON_SOUP_IS_MESH_H
 #define CGAL_BCC_MESH_3_INTERNAL_POLYGON_SOUP_IS_MESH_H
 
-// Before the pipeline: whether a repaired polygon soup is a polygon mesh, the answer of
-// Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh() computed on arrays. CGAL's function keeps the
+// Before the pipeline: the input soup's repair, skipped where it would change nothing, and whether the repaired soup
+// is a polygon mesh, the answer of Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh() computed on arrays. CGAL's function keeps the
 // directed edges in a std::set and walks each vertex's fan through std::set and std::map: 0.25 s for bunny00's
 // 75k triangles, more than the oracle stage. Here the same conditions take the directed edges filed under their
 // first vertex and a union-find over the polygon corners (doc/BCC_mesh_3/decisions.md, "Checking the input soup").
 
+#include <CGAL/BCC_mesh_3/internal/coordinates_hash_set.h>
 #include <CGAL/BCC_mesh_3/internal/parallel.h>
+
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
+#include <iterator>
 #include <numeric>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -121,6 +128,81 @@ bool is_polygon_soup_a_polygon_mesh(const PolygonRange& polygons)
     }
     return std::size_t(last - first) - joins == 1;
   });
+}
+
+// whether two polygons have the same vertices (in any order), by a hash set of the vertex sets
+template <class PolygonRange>
+bool has_polygons_on_the_same_vertices(const PolygonRange& polygons)
+{
+  const auto vertex_set_hash = [](const auto& polygon) {
+    std::uint64_t sum = 0, mixed = 0; // both independent of the order
+    for(const auto v : polygon)
+    {
+      const std::uint64_t h = (std::uint64_t(v) + 1) * 0x9E3779B97F4A7C15ull;
+      sum += h;
+      mixed ^= h ^ (h >> 29);
+    }
+    const std::uint64_t h = (sum ^ (mixed * 0xC2B2AE3D27D4EB4Full)) * 0x165667B19E3779F9ull;
+    return std::size_t(h ^ (h >> 32));
+  };
+  const std::size_t n = std::size_t(std::distance(polygons.begin(), polygons.end()));
+  std::size_t mask = 15;
+  while(mask < 2 * n)
+    mask = 2 * mask + 1;
+  constexpr std::size_t empty = std::size_t(-1);
+  std::vector<std::size_t> slots(mask + 1, empty);
+  const auto polygon_at = [&polygons](const std::size_t i) -> const auto& { return *std::next(polygons.begin(), i); };
+  std::size_t i = 0;
+  for(const auto& polygon : polygons)
+  {
+    std::size_t h = vertex_set_hash(polygon) & mask;
+    for(; slots[h] != empty; h = (h + 1) & mask)
+    {
+      const auto& other = polygon_at(slots[h]);
+      if(other.size() == polygon.size() && std::is_permutation(other.begin(), other.end(), polygon.begin()))
+        return true;
+    }
+    slots[h] = i++;
+  }
+  return false;
+}
+
+// Polygon_mesh_processing::repair_polygon_soup(), skipped where it changes nothing: on a soup that is a polygon
+// mesh already (which also rules out polygons of fewer than three vertices or with a vertex twice), whose points
+// are pairwise distinct (a point repeated would be merged, and its polygons then simplified or split) and all used
+// (unused ones would be removed), and which has no two polygons on the same vertices (one would be removed). The
+// checks take a fraction of the repair's time (bunny00: 0.03 s). Points of other coordinate types than double are
+// always repaired. Returns whether the soup, repaired, is a polygon mesh, and says in `repaired` whether the
+// repair ran.
+template <class PointRange, class PolygonRange>
+bool repair_polygon_soup_into_polygon_mesh(PointRange& points, PolygonRange& polygons, bool& repaired)
+{
+  using Point = typename std::iterator_traits<typename PointRange::iterator>::value_type;
+  repaired = false;
+  if constexpr(std::is_same<typename Kernel_traits<Point>::Kernel::FT, double>::value)
+  {
+    if(is_polygon_soup_a_polygon_mesh(polygons) && !has_polygons_on_the_same_vertices(polygons))
+    {
+      std::vector<bool> used(points.size(), false);
+      bool indices_in_range = true;
+      for(const auto& polygon : polygons)
+        for(const auto v : polygon)
+          if(std::size_t(v) < used.size())
+            used[std::size_t(v)] = true;
+          else
+            indices_in_range = false;
+      const auto coordinates = [&points](const std::size_t i) {
+        const Point& p = points[i];
+        return Coord3{p.x(), p.y(), p.z()};
+      };
+      if(indices_in_range && std::find(used.begin(), used.end(), false) == used.end() &&
+         scan_repeated_coordinates(points.size(), coordinates, [](std::size_t) {}, [](std::size_t) { return false; }))
+        return true;
+    }
+  }
+  Polygon_mesh_processing::repair_polygon_soup(points, polygons);
+  repaired = true;
+  return is_polygon_soup_a_polygon_mesh(polygons);
 }
 
 } // namespace internal

@@ -37,6 +37,7 @@
 #include <CGAL/BCC_mesh_3/Tetrahedron_soup.h>
 #include <CGAL/BCC_mesh_3/internal/adjacency.h>
 #include <CGAL/BCC_mesh_3/internal/coord3_operations.h>
+#include <CGAL/BCC_mesh_3/internal/coordinates_hash_set.h>
 #include <CGAL/BCC_mesh_3/internal/dihedral_angles.h>
 #include <CGAL/BCC_mesh_3/internal/huge_pages.h>
 #include <CGAL/BCC_mesh_3/internal/packed_key_index.h>
@@ -64,7 +65,6 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
 #include <iterator>
 #include <limits>
 #include <memory>
@@ -243,37 +243,11 @@ public:
   // Equal is as `==` has it, +0 and -0 alike, as the sort and std::unique had it.
   static std::vector<Coord3> distinct_corners(const std::vector<std::array<Coord3, 3> >& triangles)
   {
-    const std::size_t n = 3 * triangles.size();
     const auto corner = [&triangles](const std::size_t c) -> const Coord3& { return triangles[c / 3][c % 3]; };
-    const auto hash = [](const Coord3& p) {
-      std::uint64_t h = 0;
-      for(const double x : p)
-      {
-        std::uint64_t bits = 0;
-        if(x != 0) // both zeros hash as +0
-          std::memcpy(&bits, &x, sizeof bits);
-        h = (h ^ bits) * 0x9E3779B97F4A7C15ull;
-        h ^= h >> 32; // the product carries only upward: the high bits must reach the slot's
-      }
-      return std::size_t(h);
-    };
-    std::size_t mask = 15;
-    while(mask < 2 * n)
-      mask = 2 * mask + 1;
-    constexpr std::size_t empty = std::size_t(-1);
-    std::vector<std::size_t> slots = vector_in_huge_pages<std::size_t>(mask + 1, empty);
     std::vector<Coord3> result;
-    for(std::size_t c = 0; c < n; ++c)
-    {
-      std::size_t h = hash(corner(c)) & mask;
-      while(slots[h] != empty && !(corner(slots[h]) == corner(c)))
-        h = (h + 1) & mask;
-      if(slots[h] == empty)
-      {
-        slots[h] = c;
-        result.push_back(corner(c));
-      }
-    }
+    scan_repeated_coordinates(
+      3 * triangles.size(), corner, [&](const std::size_t c) { result.push_back(corner(c)); },
+      [](std::size_t) { return true; });
     std::sort(result.begin(), result.end());
     return result;
   }
