@@ -127,8 +127,8 @@ inline long long parse_integer(std::string_view token, const Position& where, co
 // The lines of a text that hold tokens, one after another (LF or CRLF ends), comments from '#' removed when
 // `hash_comments`; each token of the current line is a view into the text (which must outlive the reader).
 // Bytes that no text file holds (NUL and other control characters) are rejected. Read as a stream, a file's tokens
-// never fill an array of their own: one for all of bunny00.off (415k tokens) and its growth was a third of reading
-// it, most of that in page faults.
+// never fill an array of their own: one for all of bunny00.off (415k tokens), grown by doubling, and the text's
+// copies took reading it from 0.026 to 0.067 s, much of that in page faults.
 class Text_lines
 {
   std::string_view m_text;
