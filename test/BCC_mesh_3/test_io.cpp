@@ -438,7 +438,8 @@ TEST(Soup_reader, ply_errors_name_the_value)
   EXPECT_EQ(problem(ascii + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "read");
   EXPECT_EQ(problem(ascii + "0 0 0\n1e300 0 0\n0 1 0\n3 0 1 2\n"),
             "line 11: coordinate 1e+300 larger than 1e100 in magnitude");
-  EXPECT_EQ(problem(ascii + "0 0 0\n1 0 0\n0 1 0\n3\n0 1 9\n"), "line 14: face 0 uses vertex 9 but there are 3 vertices");
+  EXPECT_EQ(problem(ascii + "0 0 0\n1 0 0\n0 1 0\n3\n0 1 9\n"),
+            "line 14: face 0 uses vertex 9 but there are 3 vertices");
   EXPECT_EQ(problem(ascii + "0 0 0\n1 0 0\n0 1 0\n2 0 1\n"), "line 13: face 0 has 2 vertices (at least 3 needed)");
   EXPECT_EQ(problem(ascii + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n\n7\n"), "line 15: unexpected data after the last element");
   EXPECT_EQ(problem(ascii + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2 7\n"), "line 13: unexpected data after the last element");

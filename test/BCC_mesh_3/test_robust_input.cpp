@@ -406,7 +406,8 @@ TEST(Robust_input, Repair_skipped_only_where_it_changes_nothing)
     EXPECT_EQ(is_mesh, PMP::is_polygon_soup_a_polygon_mesh(expected.polygons)) << c.what;
   }
   EXPECT_FALSE(BCC::internal::has_polygons_on_the_same_vertices(elephant.polygons));
-  EXPECT_TRUE(BCC::internal::has_polygons_on_the_same_vertices(std::vector<Polygon>{{0, 1, 2, 3}, {1, 5, 2}, {3, 2, 0, 1}}));
+  EXPECT_TRUE(
+    BCC::internal::has_polygons_on_the_same_vertices(std::vector<Polygon>{{0, 1, 2, 3}, {1, 5, 2}, {3, 2, 0, 1}}));
   EXPECT_FALSE(BCC::internal::has_polygons_on_the_same_vertices(std::vector<Polygon>{{0, 1, 2, 3}, {0, 1, 2}}));
 }
 

@@ -601,7 +601,8 @@ void read_ply(const std::string& text, std::vector<Point>& points, std::vector<s
     check_count(e.count, format == 0 ? 2 * (std::max<std::uint64_t>)(1, e.properties.size()) : (std::max<std::uint64_t>)(1, bytes),
                 available, (e.name + " elements").c_str());
   }
-  Ply_reader reader(text, data, format, std::size_t(1 + std::count(text.begin(), text.begin() + std::ptrdiff_t(data), '\n')));
+  const std::size_t data_line = std::size_t(1 + std::count(text.begin(), text.begin() + std::ptrdiff_t(data), '\n'));
+  Ply_reader reader(text, data, format, data_line);
   const std::size_t first = points.size();
   std::uint64_t vertex_count = 0;
   bool has_faces = false;

@@ -7,10 +7,11 @@
 #define CGAL_BCC_MESH_3_INTERNAL_POLYGON_SOUP_IS_MESH_H
 
 // Before the pipeline: the input soup's repair, skipped where it would change nothing, and whether the repaired soup
-// is a polygon mesh, the answer of Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh() computed on arrays. CGAL's function keeps the
-// directed edges in a std::set and walks each vertex's fan through std::set and std::map: 0.25 s for bunny00's
-// 75k triangles, more than the oracle stage. Here the same conditions take the directed edges filed under their
-// first vertex and a union-find over the polygon corners (doc/BCC_mesh_3/decisions.md, "Checking the input soup").
+// is a polygon mesh, the answer of Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh() computed on arrays.
+// CGAL's function keeps the directed edges in a std::set and walks each vertex's fan through std::set and std::map:
+// 0.25 s for bunny00's 75k triangles, more than the oracle stage. Here the same conditions take the directed edges
+// filed under their first vertex and a union-find over the polygon corners (doc/BCC_mesh_3/decisions.md, "Checking
+// the input soup").
 
 #include <CGAL/BCC_mesh_3/internal/coordinates_hash_set.h>
 #include <CGAL/BCC_mesh_3/internal/parallel.h>
@@ -170,9 +171,9 @@ bool has_polygons_on_the_same_vertices(const PolygonRange& polygons)
 // Polygon_mesh_processing::repair_polygon_soup(), skipped where it changes nothing: on a soup that is a polygon
 // mesh already (which also rules out polygons of fewer than three vertices or with a vertex twice), whose points
 // are pairwise distinct (a point repeated would be merged, and its polygons then simplified or split) and all used
-// (unused ones would be removed), and which has no two polygons on the same vertices (one would be removed). The
-// checks take a fraction of the repair's time (bunny00: 0.03 s). Points of other coordinate types than double are
-// always repaired. Returns whether the soup, repaired, is a polygon mesh, and says in `repaired` whether the
+// (unused ones would be removed), and which has no two polygons on the same vertices (one would be removed). Beyond
+// the polygon-mesh answer, which is wanted anyway, the checks take a few milliseconds where the repair took 0.03 s
+// (bunny00). Points of other coordinate types than double are always repaired. Returns whether the soup, repaired, is a polygon mesh, and says in `repaired` whether the
 // repair ran.
 template <class PointRange, class PolygonRange>
 bool repair_polygon_soup_into_polygon_mesh(PointRange& points, PolygonRange& polygons, bool& repaired)
