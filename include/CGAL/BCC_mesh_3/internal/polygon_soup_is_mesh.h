@@ -13,7 +13,7 @@
 // filed under their first vertex and a union-find over the polygon corners (doc/BCC_mesh_3/decisions.md, "Checking
 // the input soup").
 
-#include <CGAL/BCC_mesh_3/internal/coordinates_hash_set.h>
+#include <CGAL/BCC_mesh_3/internal/scan_repeats.h>
 #include <CGAL/BCC_mesh_3/internal/parallel.h>
 
 #include <CGAL/Kernel_traits.h>
@@ -135,9 +135,10 @@ bool is_polygon_soup_a_polygon_mesh(const PolygonRange& polygons)
 template <class PolygonRange>
 bool has_polygons_on_the_same_vertices(const PolygonRange& polygons)
 {
-  const auto vertex_set_hash = [](const auto& polygon) {
+  const auto polygon_at = [&polygons](const std::size_t i) -> const auto& { return *std::next(polygons.begin(), i); };
+  const auto vertex_set_hash = [&](const std::size_t i) {
     std::uint64_t sum = 0, mixed = 0; // both independent of the order
-    for(const auto v : polygon)
+    for(const auto v : polygon_at(i))
     {
       const std::uint64_t h = (std::uint64_t(v) + 1) * 0x9E3779B97F4A7C15ull;
       sum += h;
@@ -146,26 +147,12 @@ bool has_polygons_on_the_same_vertices(const PolygonRange& polygons)
     const std::uint64_t h = (sum ^ (mixed * 0xC2B2AE3D27D4EB4Full)) * 0x165667B19E3779F9ull;
     return std::size_t(h ^ (h >> 32));
   };
-  const std::size_t n = std::size_t(std::distance(polygons.begin(), polygons.end()));
-  std::size_t mask = 15;
-  while(mask < 2 * n)
-    mask = 2 * mask + 1;
-  constexpr std::size_t empty = std::size_t(-1);
-  std::vector<std::size_t> slots(mask + 1, empty);
-  const auto polygon_at = [&polygons](const std::size_t i) -> const auto& { return *std::next(polygons.begin(), i); };
-  std::size_t i = 0;
-  for(const auto& polygon : polygons)
-  {
-    std::size_t h = vertex_set_hash(polygon) & mask;
-    for(; slots[h] != empty; h = (h + 1) & mask)
-    {
-      const auto& other = polygon_at(slots[h]);
-      if(other.size() == polygon.size() && std::is_permutation(other.begin(), other.end(), polygon.begin()))
-        return true;
-    }
-    slots[h] = i++;
-  }
-  return false;
+  const auto same_vertices = [&](const std::size_t a, const std::size_t b) {
+    const auto &p = polygon_at(a), &q = polygon_at(b);
+    return p.size() == q.size() && std::is_permutation(p.begin(), p.end(), q.begin());
+  };
+  return !scan_repeats(std::size_t(std::distance(polygons.begin(), polygons.end())), vertex_set_hash, same_vertices,
+                       [](std::size_t) {}, [](std::size_t) { return false; });
 }
 
 // Polygon_mesh_processing::repair_polygon_soup(), skipped where it changes nothing: on a soup that is a polygon
@@ -173,8 +160,8 @@ bool has_polygons_on_the_same_vertices(const PolygonRange& polygons)
 // are pairwise distinct (a point repeated would be merged, and its polygons then simplified or split) and all used
 // (unused ones would be removed), and which has no two polygons on the same vertices (one would be removed). Beyond
 // the polygon-mesh answer, which is wanted anyway, the checks take a few milliseconds where the repair took 0.03 s
-// (bunny00). Points of other coordinate types than double are always repaired. Returns whether the soup, repaired, is a polygon mesh, and says in `repaired` whether the
-// repair ran.
+// (bunny00). Points of other coordinate types than double are always repaired. Returns whether the soup, repaired,
+// is a polygon mesh, and says in `repaired` whether the repair ran.
 template <class PointRange, class PolygonRange>
 bool repair_polygon_soup_into_polygon_mesh(PointRange& points, PolygonRange& polygons, bool& repaired)
 {
@@ -182,24 +169,23 @@ bool repair_polygon_soup_into_polygon_mesh(PointRange& points, PolygonRange& pol
   repaired = false;
   if constexpr(std::is_same<typename Kernel_traits<Point>::Kernel::FT, double>::value)
   {
-    if(is_polygon_soup_a_polygon_mesh(polygons) && !has_polygons_on_the_same_vertices(polygons))
-    {
-      std::vector<bool> used(points.size(), false);
-      bool indices_in_range = true;
-      for(const auto& polygon : polygons)
-        for(const auto v : polygon)
-          if(std::size_t(v) < used.size())
-            used[std::size_t(v)] = true;
-          else
-            indices_in_range = false;
-      const auto coordinates = [&points](const std::size_t i) {
-        const Point& p = points[i];
-        return Coord3{p.x(), p.y(), p.z()};
-      };
-      if(indices_in_range && std::find(used.begin(), used.end(), false) == used.end() &&
-         scan_repeated_coordinates(points.size(), coordinates, [](std::size_t) {}, [](std::size_t) { return false; }))
-        return true;
-    }
+    // the cheap checks first: a soup that fails one goes to the repair without a polygon-mesh check before it
+    std::vector<bool> used(points.size(), false);
+    bool indices_in_range = true;
+    for(const auto& polygon : polygons)
+      for(const auto v : polygon)
+        if(std::size_t(v) < used.size())
+          used[std::size_t(v)] = true;
+        else
+          indices_in_range = false;
+    const auto coordinates = [&points](const std::size_t i) {
+      const Point& p = points[i];
+      return Coord3{p.x(), p.y(), p.z()};
+    };
+    if(indices_in_range && std::find(used.begin(), used.end(), false) == used.end() &&
+       scan_repeated_coordinates(points.size(), coordinates, [](std::size_t) {}, [](std::size_t) { return false; }) &&
+       !has_polygons_on_the_same_vertices(polygons) && is_polygon_soup_a_polygon_mesh(polygons))
+      return true;
   }
   Polygon_mesh_processing::repair_polygon_soup(points, polygons);
   repaired = true;

@@ -37,7 +37,7 @@
 #include <CGAL/BCC_mesh_3/Tetrahedron_soup.h>
 #include <CGAL/BCC_mesh_3/internal/adjacency.h>
 #include <CGAL/BCC_mesh_3/internal/coord3_operations.h>
-#include <CGAL/BCC_mesh_3/internal/coordinates_hash_set.h>
+#include <CGAL/BCC_mesh_3/internal/scan_repeats.h>
 #include <CGAL/BCC_mesh_3/internal/dihedral_angles.h>
 #include <CGAL/BCC_mesh_3/internal/huge_pages.h>
 #include <CGAL/BCC_mesh_3/internal/packed_key_index.h>
